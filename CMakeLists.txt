@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(armbench VERSION 0.1.0 LANGUAGES C CXX)
+
+# Layers of src/ (dependencies point one way, left to right):
+#   common -> control (Eigen only)  |  kinematics -> trajectory -> model -> plant -> experiment -> render -> app
+# Each layer is its own library target; a layer that is not present yet is skipped, so the tree
+# configures at every commit.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ARMBENCH_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ARMBENCH_BUILD_SIM "Build the simulator, experiment runner and renderer (off for a lean hardware-only build)" ON)
+option(ARMBENCH_BUILD_HW "Build the hardware target armbench-rt" ON)
+set(ARMBENCH_PCI8136_LIB "" CACHE FILEPATH "Vendor PCI-8136 library; empty links the virtual PCI-8136")
+
+add_library(armbench_warnings INTERFACE)
+target_compile_options(armbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(ARMBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+enable_testing()
+
+foreach(layer common control kinematics trajectory model plant experiment render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
+if(ARMBENCH_BUILD_HW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hw/CMakeLists.txt)
+  add_subdirectory(hw)
+endif()
+if(ARMBENCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(ARMBENCH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

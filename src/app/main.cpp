@@ -1,0 +1,55 @@
+// armbench: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and
+// registers itself in the command registry; main only parses and dispatches.
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "app/command_registry.hpp"
+
+namespace armbench::app {
+
+std::vector<CommandEntry>& command_registry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+
+bool register_command(std::string name, CommandSetup setup) {
+  command_registry().push_back({std::move(name), std::move(setup)});
+  return true;
+}
+
+}  // namespace armbench::app
+
+int main(int argc, char** argv) {
+  using namespace armbench::app;
+  CLI::App root{"armbench: a testbed for learning robot controllers on a simulated RV-M1 with slide"};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", std::string("armbench 0.1.0"));
+
+  auto entries = command_registry();
+  std::sort(entries.begin(), entries.end(),
+            [](const CommandEntry& a, const CommandEntry& b) { return a.name < b.name; });
+  std::map<CLI::App*, std::function<int()>> runners;
+  for (const CommandEntry& e : entries) {
+    const std::size_t before = root.get_subcommands({}).size();
+    std::function<int()> run = e.setup(root);
+    auto subs = root.get_subcommands({});
+    if (subs.size() > before) runners[subs.back()] = std::move(run);
+  }
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return root.exit(e);
+  }
+  try {
+    for (auto& [sub, run] : runners) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "armbench: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 1;
+}

@@ -1,0 +1,10 @@
+# armbench_common: the robot's joint layout, the one place where SI and controller units meet,
+# and the error type every loader throws. Header-only, no dependencies.
+add_library(armbench_common INTERFACE)
+target_include_directories(armbench_common INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
+# armbench_yaml: strict YAML reading (unknown keys, wrong types and NaN are errors that name the
+# file, line and field). Used by every loader of a configuration file; never by the control core.
+find_package(yaml-cpp REQUIRED)
+add_library(armbench_yaml STATIC strict_yaml.cpp)
+target_link_libraries(armbench_yaml PUBLIC armbench_common yaml-cpp PRIVATE armbench_warnings)

@@ -1,0 +1,41 @@
+#pragma once
+// The error every loader of a user-supplied file throws: it names the file, the line (when known),
+// the field and the offending value, so the message alone tells a user what to fix.
+#include <stdexcept>
+#include <string>
+
+namespace armbench {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, std::string field, std::string value, std::string problem)
+      : std::runtime_error(format(file, line, field, value, problem)),
+        file_(std::move(file)),
+        line_(line),
+        field_(std::move(field)),
+        value_(std::move(value)) {}
+
+  const std::string& file() const noexcept { return file_; }
+  int line() const noexcept { return line_; }  ///< 1-based; 0 when unknown
+  const std::string& field() const noexcept { return field_; }
+  const std::string& value() const noexcept { return value_; }
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& field,
+                            const std::string& value, const std::string& problem) {
+    std::string s = file;
+    if (line > 0) s += ":" + std::to_string(line);
+    s += ": ";
+    if (!field.empty()) s += "field '" + field + "'";
+    if (!value.empty()) s += " = '" + value + "'";
+    if (!field.empty() || !value.empty()) s += ": ";
+    s += problem;
+    return s;
+  }
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string value_;
+};
+
+}  // namespace armbench

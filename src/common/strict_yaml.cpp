@@ -1,0 +1,187 @@
+#include "common/strict_yaml.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace armbench {
+
+namespace {
+std::string child_path(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+}  // namespace
+
+YamlNode YamlNode::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    const bool exists = std::filesystem::exists(path);
+    throw ConfigError(path, 0, "", "", exists ? "cannot be read" : "no such file");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+YamlNode YamlNode::parse(const std::string& text, const std::string& name) {
+  try {
+    return YamlNode(YAML::Load(text), name, "");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "",
+                      "YAML syntax error: " + e.msg);
+  }
+}
+
+YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+int YamlNode::line() const {
+  if (!node_.IsDefined()) return 0;
+  const YAML::Mark m = node_.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+std::string YamlNode::scalar_text() const {
+  if (node_.IsScalar()) return node_.Scalar();
+  if (node_.IsSequence()) return "<sequence>";
+  if (node_.IsMap()) return "<mapping>";
+  return "";
+}
+
+ConfigError YamlNode::error(const std::string& problem) const {
+  return ConfigError(file_, line(), path_, scalar_text(), problem);
+}
+
+bool YamlNode::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+YamlNode YamlNode::at(std::string_view key) const {
+  if (!node_.IsMap()) throw error("expected a mapping with key '" + std::string(key) + "'");
+  YAML::Node child = node_[std::string(key)];
+  if (!child.IsDefined()) {
+    throw ConfigError(file_, line(), child_path(path_, key), "", "required field is missing");
+  }
+  return YamlNode(child, file_, child_path(path_, key));
+}
+
+YamlNode YamlNode::operator[](std::size_t index) const {
+  if (!node_.IsSequence()) throw error("expected a sequence");
+  if (index >= node_.size()) throw error("has no element " + std::to_string(index));
+  return YamlNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+std::vector<YamlNode> YamlNode::items() const {
+  if (!node_.IsSequence()) throw error("expected a sequence");
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i]);
+  return out;
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) throw error("expected a mapping");
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+double YamlNode::number() const {
+  if (!node_.IsScalar()) throw error("expected a number");
+  double v = 0.0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    throw error("expected a number");
+  }
+  if (!std::isfinite(v)) throw error("must be a finite number");
+  return v;
+}
+
+double YamlNode::number_or(std::string_view key, double fallback) const {
+  return has(key) ? at(key).number() : fallback;
+}
+
+double YamlNode::positive(std::string_view key) const {
+  YamlNode n = at(key);
+  const double v = n.number();
+  if (!(v > 0.0)) throw n.error("must be positive");
+  return v;
+}
+
+double YamlNode::non_negative(std::string_view key) const {
+  YamlNode n = at(key);
+  const double v = n.number();
+  if (v < 0.0) throw n.error("must not be negative");
+  return v;
+}
+
+long YamlNode::integer() const {
+  if (!node_.IsScalar()) throw error("expected an integer");
+  try {
+    return node_.as<long>();
+  } catch (const YAML::Exception&) {
+    throw error("expected an integer");
+  }
+}
+
+long YamlNode::integer_or(std::string_view key, long fallback) const {
+  return has(key) ? at(key).integer() : fallback;
+}
+
+bool YamlNode::boolean(std::string_view key) const {
+  YamlNode n = at(key);
+  if (!n.node_.IsScalar()) throw n.error("expected true or false");
+  try {
+    return n.node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw n.error("expected true or false");
+  }
+}
+
+bool YamlNode::boolean_or(std::string_view key, bool fallback) const {
+  return has(key) ? boolean(key) : fallback;
+}
+
+std::string YamlNode::string() const {
+  if (!node_.IsScalar()) throw error("expected a string");
+  return node_.Scalar();
+}
+
+std::string YamlNode::string_or(std::string_view key, const std::string& fallback) const {
+  return has(key) ? at(key).string() : fallback;
+}
+
+std::vector<double> YamlNode::numbers(std::string_view key) const {
+  YamlNode n = at(key);
+  if (!n.is_sequence()) throw n.error("expected a sequence of numbers");
+  std::vector<double> out;
+  for (const YamlNode& item : n.items()) out.push_back(item.number());
+  return out;
+}
+
+std::vector<double> YamlNode::numbers(std::string_view key, std::size_t expected_size) const {
+  std::vector<double> out = numbers(key);
+  if (out.size() != expected_size) {
+    throw at(key).error("expected " + std::to_string(expected_size) + " numbers, got " +
+                        std::to_string(out.size()));
+  }
+  return out;
+}
+
+void YamlNode::only_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) throw error("expected a mapping");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      const YAML::Mark m = kv.first.Mark();
+      throw ConfigError(file_, m.is_null() ? 0 : m.line + 1, child_path(path_, key), "",
+                        "unknown key (allowed: " + list + ")");
+    }
+  }
+}
+
+}  // namespace armbench
