@@ -176,7 +176,10 @@ void YamlNode::only_keys(std::initializer_list<std::string_view> allowed) const 
     const std::string key = kv.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (std::string_view a : allowed) {
+        if (!list.empty()) list.append(", ");
+        list.append(a);
+      }
       const YAML::Mark m = kv.first.Mark();
       throw ConfigError(file_, m.is_null() ? 0 : m.line + 1, child_path(path_, key), "",
                         "unknown key (allowed: " + list + ")");
