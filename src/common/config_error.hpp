@@ -24,12 +24,12 @@ class ConfigError : public std::runtime_error {
   static std::string format(const std::string& file, int line, const std::string& field,
                             const std::string& value, const std::string& problem) {
     std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!field.empty()) s += "field '" + field + "'";
-    if (!value.empty()) s += " = '" + value + "'";
-    if (!field.empty() || !value.empty()) s += ": ";
-    s += problem;
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ");
+    if (!field.empty()) s.append("field '").append(field).append("'");
+    if (!value.empty()) s.append(" = '").append(value).append("'");
+    if (!field.empty() || !value.empty()) s.append(": ");
+    s.append(problem);
     return s;
   }
   std::string file_;
