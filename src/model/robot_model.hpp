@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/robot_layout.hpp"
@@ -54,8 +55,15 @@ struct RobotModel {
   std::array<int, kNumJoints> actuated{};  ///< indices into joints of J1..J6, in order
 
   const JointSpec& actuated_joint(std::size_t i) const { return joints[actuated[i]]; }
-  double total_mass() const;
+  double total_mass() const;         ///< every link, the fixed rail (base_link) included
+  double moving_mass() const;        ///< every link but the root (carriage + arm)
+  int link_index(std::string_view name) const;   ///< -1 when absent
+  int joint_index(std::string_view name) const;  ///< -1 when absent
 };
+
+/// URDF names of the actuated joints J1..J6, in order (the shared D-H interpretation).
+inline constexpr std::array<std::string_view, kNumJoints> kActuatedJointNames = {
+    "slide", "waist", "shoulder", "elbow", "wrist_pitch", "wrist_roll"};
 
 /// Parses and validates the URDF: malformed XML, a missing J1..J6 joint, a negative mass, an
 /// inertia that is not positive definite or breaks the triangle inequality are ConfigErrors.

@@ -1,0 +1,12 @@
+# armbench_model: the immutable robot description (URDF via urdfdom) and the actuator data (YAML).
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+add_library(armbench_model STATIC robot_model.cpp actuator_model.cpp)
+target_link_libraries(armbench_model
+  PUBLIC armbench_common Eigen3::Eigen
+  PRIVATE armbench_yaml PkgConfig::URDFDOM armbench_warnings)
+
+# The model files are data the program needs at run time: install them and tell the program where.
+set(ARMBENCH_MODELS_INSTALL_DIR ${CMAKE_INSTALL_FULL_DATADIR}/armbench/models)
+target_compile_definitions(armbench_model PUBLIC ARMBENCH_MODELS_INSTALL_DIR="${ARMBENCH_MODELS_INSTALL_DIR}")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armbench/models
+        FILES_MATCHING PATTERN "*.urdf" PATTERN "*.yaml" PATTERN "*.md")

@@ -1,0 +1,70 @@
+#pragma once
+// The drive train of each joint, read from models/rvm1_slide.actuators.yaml (SI units throughout).
+//
+// Inputs : the actuator YAML (one entry per joint J1..J6, every key required, unknown keys rejected).
+// Outputs: ActuatorSet, one immutable ActuatorSpec per joint, consumed by the plant's drive model:
+//          command voltage -> saturation (+-command_limit) -> amplifier (gain, supply rail)
+//          -> DC motor (L di/dt = V - R i - Kb w, |i| <= current_limit; J_m dw/dt = Kt i - ...)
+//          -> gearbox / ball screw (ratio) with a backlash dead band and a stiff damped transmission
+//          -> link force/torque. Friction on the motor side and on the joint side. Motor-shaft encoder.
+// Errors : ConfigError naming the file, line, field (e.g. "actuators.J3.transmission.gear_ratio") and
+//          the value: missing/unknown keys, NaN/inf, non-positive ratios, constants or counts.
+#include <array>
+#include <cstdint>
+#include <numbers>
+#include <string>
+
+#include "common/robot_layout.hpp"
+
+namespace armbench::model {
+
+/// Coulomb + Stribeck + viscous friction: F(v) = sign(v) (Fc + (Fs - Fc) exp(-(v/vs)^2)) + b v.
+/// `breakaway` (Fs) is the static friction a force must exceed to start motion (>= coulomb).
+struct FrictionSpec {
+  double coulomb = 0.0;            ///< N m (motor side, revolute joints) or N (slide joint side)
+  double breakaway = 0.0;          ///< static friction, >= coulomb
+  double stribeck_velocity = 1.0;  ///< rad/s or m/s, > 0
+  double viscous = 0.0;            ///< N m s/rad or N s/m
+};
+
+struct ActuatorSpec {
+  JointKind kind = JointKind::Revolute;
+  // Amplifier (voltage mode, current limited).
+  double command_limit = 10.0;   ///< V, the PCI-8136 D/A range: commands are clamped to +-this
+  double amplifier_gain = 2.4;   ///< motor volts per command volt
+  double supply_voltage = 24.0;  ///< V, the amplifier's output rail
+  double current_limit = 4.0;    ///< A, amplifier current limit
+  // Brushed DC motor.
+  double kt = 0.05;              ///< N m / A
+  double kb = 0.05;              ///< V s / rad
+  double resistance = 3.0;       ///< ohm
+  double inductance = 2e-3;      ///< H
+  double rotor_inertia = 2e-5;   ///< kg m^2 (rotor + encoder disc + first gear stage)
+  // Transmission.
+  double gear_ratio = 100.0;     ///< motor revolutions per joint revolution (J1: per screw revolution)
+  double screw_lead = 0.0;       ///< m per screw revolution (prismatic J1 only, 0 for revolute joints)
+  double backlash = 0.0;         ///< total dead band at the joint, m or rad
+  double stiffness = 1e4;        ///< transmission stiffness at the joint, N/m or N m/rad
+  double damping = 10.0;         ///< transmission damping at the joint, N s/m or N m s/rad
+  FrictionSpec motor_friction;   ///< on the motor shaft (N m, rad/s)
+  FrictionSpec joint_friction;   ///< at the joint output (N or N m; m/s or rad/s)
+  // Motor-shaft incremental encoder.
+  int encoder_ppr = 200;         ///< pulses (lines) per motor revolution
+  int quadrature = 4;            ///< edges counted per pulse (x1, x2 or x4)
+
+  /// Motor radians per joint unit (rad for revolute, m for the slide): N, or N 2 pi / lead.
+  double ratio() const {
+    return kind == JointKind::Prismatic ? gear_ratio * 2.0 * std::numbers::pi / screw_lead : gear_ratio;
+  }
+  /// Encoder counts per motor radian.
+  double counts_per_motor_rad() const { return encoder_ppr * quadrature / (2.0 * std::numbers::pi); }
+};
+
+using ActuatorSet = std::array<ActuatorSpec, kNumJoints>;
+
+/// Reads and validates the actuator YAML (see models/rvm1_slide.actuators.yaml for the layout).
+ActuatorSet load_actuators(const std::string& path);
+/// Same, from text; `name` stands in for the file name in errors (tests).
+ActuatorSet parse_actuators(const std::string& text, const std::string& name);
+
+}  // namespace armbench::model
