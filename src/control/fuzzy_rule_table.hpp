@@ -1,0 +1,51 @@
+#pragma once
+// The fuzzy machinery shared by the FLC, the SOFC and the HFNC (paper section 3.3, Fig. 5).
+//
+// Inputs : the scaled error E = beta^1 e and error change EC = beta^2 ec (normalised universe).
+// Outputs: a RuleFiring (which of the 7x7 rules fire and how strongly) and the defuzzified
+//          output of a RuleTable for that firing.
+//
+// Seven evenly spaced triangular labels NB, NM, NS, ZO, PS, PM, PB sit at n * L / 3
+// (n = -3..3) on the universe [-L, L]; inputs are saturated to the universe. Adjacent labels
+// overlap so that the two labels covering a point sum to 1. With algebraic-product AND and
+// height defuzzification (weighted average of the consequents, the weights sum to 1), the
+// output is exactly the bilinear interpolation of the rule table; at most four rules fire and
+// exactly one at a grid node.
+#include <array>
+#include <cstddef>
+
+namespace armbench::control {
+
+inline constexpr int kNumLabels = 7;  ///< NB, NM, NS, ZO, PS, PM, PB
+
+/// Consequents u^l of the 49 rules, in output-universe units; [error label][error-change label].
+using RuleTable = std::array<std::array<double, kNumLabels>, kNumLabels>;
+
+/// The (at most) four rules that fire for one (E, EC): labels (ie, iec), (ie+1, iec), ...,
+/// with membership grades w_e[a] of label ie+a and w_ec[b] of label iec+b.
+struct RuleFiring {
+  int ie = 0;   ///< lower error label index 0..5
+  int iec = 0;  ///< lower error-change label index 0..5
+  std::array<double, 2> w_e{1.0, 0.0};
+  std::array<double, 2> w_ec{1.0, 0.0};
+  /// Strength w_e^l w_ec^l of rule (ie + a, iec + b) (algebraic product).
+  double strength(int a, int b) const noexcept { return w_e[a] * w_ec[b]; }
+};
+
+/// Membership of a saturated value x in [-L, L]: lower label index and the two grades.
+void label_membership(double x, double universe_limit, int& lower, std::array<double, 2>& w) noexcept;
+
+/// Firing of the rule base for scaled inputs (saturated to [-L, L] inside).
+RuleFiring fire_rules(double scaled_error, double scaled_error_change, double universe_limit) noexcept;
+
+/// Height defuzzification with product inference: sum_l w^l u^l / sum_l w^l (sum_l w^l = 1).
+double defuzzify(const RuleTable& table, const RuleFiring& firing) noexcept;
+
+/// The state-evaluation (MacVicar-Whelan) table of the plain FLC: consequent label
+/// sat(i + j) over label indices -3..3 of e and ec, at positions n * L / 3.
+RuleTable state_evaluation_table(double universe_limit) noexcept;
+
+/// All-zero table: the SOFC's starting point (it learns from nothing).
+RuleTable zero_table() noexcept;
+
+}  // namespace armbench::control

@@ -1,0 +1,224 @@
+#include "control/rbf_network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "control/learned_state_io.hpp"
+
+namespace armbench::control {
+
+RbfNetwork::RbfNetwork(std::size_t inputs, std::size_t outputs, const RbfnParams& params)
+    : m_(inputs), s_(params.hidden), n_(outputs), params_(params), mu_(params.mu_initial) {
+  if (n_ == 0 || n_ > static_cast<std::size_t>(kMaxNetworkOutputs))
+    throw std::invalid_argument("rbfn: outputs must be 1.." + std::to_string(kMaxNetworkOutputs));
+  if (m_ == 0 || s_ == 0) throw std::invalid_argument("rbfn: inputs and hidden must be positive");
+  const auto P = static_cast<Eigen::Index>(s_ * n_ + s_ * m_ + s_);
+  theta_.setZero(P);
+  candidate_.setZero(P);
+  x_.setZero(static_cast<Eigen::Index>(m_));
+  h_.setZero(static_cast<Eigen::Index>(s_));
+  d2_.setZero(static_cast<Eigen::Index>(s_));
+  g_.setZero(static_cast<Eigen::Index>(s_));
+  h_c_.setZero(static_cast<Eigen::Index>(s_));
+  d2_c_.setZero(static_cast<Eigen::Index>(s_));
+  O_.setZero(static_cast<Eigen::Index>(n_));
+  u_.setZero(static_cast<Eigen::Index>(n_));
+  slope_.setZero(static_cast<Eigen::Index>(n_));
+  O_c_.setZero(static_cast<Eigen::Index>(n_));
+  reset_parameters();
+}
+
+void RbfNetwork::reset_parameters() noexcept {
+  double* w = theta_.data();
+  double* z = w + s_ * n_;
+  double* sigma = z + s_ * m_;
+  for (std::size_t k = 0; k < s_ * n_; ++k) w[k] = params_.initial_weight;
+  // Optional deterministic spread of the centres (a fixed LCG, so runs are reproducible). With
+  // spread 0 (paper) every neuron starts identical and, receiving identical gradients, stays so.
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (std::size_t k = 0; k < s_ * m_; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double unit = static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0;  // [-1, 1)
+    z[k] = params_.initial_centre + params_.initial_centre_spread * unit;
+  }
+  for (std::size_t i = 0; i < s_; ++i) sigma[i] = params_.initial_width;
+  mu_ = params_.mu_initial;
+}
+
+void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, double* u_out) const noexcept {
+  const double* w = p;
+  const double* z = p + s_ * n_;
+  const double* sigma = z + s_ * m_;
+  const double* x = x_.data();
+  for (std::size_t j = 0; j < n_; ++j) O[j] = 0.0;
+  for (std::size_t i = 0; i < s_; ++i) {
+    double dist2 = 0.0;
+    const double* zi = z + i * m_;
+    for (std::size_t k = 0; k < m_; ++k) {
+      const double d = x[k] - zi[k];
+      dist2 += d * d;
+    }
+    const double hi = std::exp(-dist2 / (2.0 * sigma[i] * sigma[i]));  // Gaussian R(|X - Z_i|), eq. 3
+    d2[i] = dist2;
+    h[i] = hi;
+    const double* wi = w + i * n_;
+    for (std::size_t j = 0; j < n_; ++j) O[j] += wi[j] * hi;  // O_j = sum_i w_ij h_i, eq. 3
+  }
+  const double U = params_.output_bound;
+  for (std::size_t j = 0; j < n_; ++j) u_out[j] = U * std::tanh(O[j] / U);  // bounded output layer
+}
+
+std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept {
+  for (std::size_t k = 0; k < m_; ++k) x_[static_cast<Eigen::Index>(k)] = x[k];
+  forward(theta_.data(), h_.data(), d2_.data(), O_.data(), u_.data());
+  const double U = params_.output_bound;
+  for (std::size_t j = 0; j < n_; ++j) {
+    const double t = u_[static_cast<Eigen::Index>(j)] / U;
+    slope_[static_cast<Eigen::Index>(j)] = 1.0 - t * t;  // du/dO of U tanh(O / U)
+  }
+  return output();
+}
+
+void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
+  const double* w = theta_.data();
+  const double* sigma = theta_.data() + s_ * n_ + s_ * m_;
+  const auto n = static_cast<Eigen::Index>(n_);
+  A.setZero(n, n);
+  double hh = 0.0;
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    const double d2 = d2_[static_cast<Eigen::Index>(i)];
+    const double s2 = sigma[i] * sigma[i];
+    hh += hi * hi;
+    const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
+    const double* wi = w + i * n_;
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index k = 0; k <= j; ++k) A(j, k) += wi[j] * wi[k] * ci;
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    A(j, j) += hh;
+    for (Eigen::Index k = 0; k <= j; ++k) {
+      A(j, k) *= gain * gain * slope_[j] * slope_[k];
+      A(k, j) = A(j, k);
+    }
+  }
+}
+
+void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) const noexcept {
+  // dtheta = G^T y with G = gain * du/dtheta (structure in the header).
+  const double* w = theta_.data();
+  const double* z = w + s_ * n_;
+  const double* sigma = z + s_ * m_;
+  double* dw = dtheta;
+  double* dz = dtheta + s_ * n_;
+  double* dsigma = dz + s_ * m_;
+  double sy[kMaxNetworkOutputs];
+  for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
+  const double* x = x_.data();
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    const double* wi = w + i * n_;
+    double gi = 0.0;
+    for (std::size_t j = 0; j < n_; ++j) {
+      dw[i * n_ + j] = sy[j] * hi;  // eq. 7 (push-through form)
+      gi += wi[j] * sy[j];
+    }
+    const double s2 = sigma[i] * sigma[i];
+    const double a = gi * hi / s2;
+    const double* zi = z + i * m_;
+    for (std::size_t k = 0; k < m_; ++k) dz[i * m_ + k] = a * (x[k] - zi[k]);  // eq. 8
+    dsigma[i] = a * d2_[static_cast<Eigen::Index>(i)] / sigma[i];                // eq. 9
+  }
+}
+
+bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
+  apply_transpose(gain, y.data(), candidate_.data());
+  const auto P = theta_.size();
+  const auto width_begin = static_cast<Eigen::Index>(s_ * n_ + s_ * m_);
+  bool finite = true;
+  for (Eigen::Index k = 0; k < P; ++k) {
+    double v = theta_[k] + candidate_[k];  // eqs. 11-13
+    if (k >= width_begin) v = std::max(v, params_.min_width);  // widths stay positive
+    finite = finite && std::isfinite(v);
+    candidate_[k] = v;
+  }
+  return finite;
+}
+
+bool RbfNetwork::evaluate_candidate(std::span<double> u_candidate) const noexcept {
+  forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
+  for (std::size_t j = 0; j < n_; ++j)
+    if (!std::isfinite(u_candidate[j])) return false;
+  return true;
+}
+
+LmOutcome RbfNetwork::train_lm(std::span<const double> e) noexcept {
+  LmSettings s;
+  s.eta = params_.eta;
+  s.mu_min = params_.mu_min;
+  s.mu_max = params_.mu_max;
+  s.max_tries = params_.max_tries;
+  s.forward_gain = params_.forward_gain;
+  double u_c[kMaxNetworkOutputs];
+  return lm_online_step(*this, e, mu_, s, std::span<double>(u_c, n_));
+}
+
+bool RbfNetwork::train_steepest_descent(std::span<const double> e, double rate) noexcept {
+  SmallVector y(static_cast<Eigen::Index>(n_));
+  for (std::size_t j = 0; j < n_; ++j) y[static_cast<Eigen::Index>(j)] = rate * e[j];
+  if (!propose(params_.forward_gain, y)) return false;
+  accept_candidate();
+  return true;
+}
+
+void RbfNetwork::set_parameters(std::span<const double> theta) {
+  if (theta.size() != num_parameters())
+    throw std::invalid_argument("rbfn: set_parameters needs " + std::to_string(num_parameters()) + " values");
+  const auto width_begin = s_ * n_ + s_ * m_;
+  for (std::size_t k = 0; k < theta.size(); ++k)
+    theta_[static_cast<Eigen::Index>(k)] = k >= width_begin ? std::max(theta[k], params_.min_width) : theta[k];
+}
+
+Eigen::MatrixXd RbfNetwork::output_jacobian(std::span<const double> x) {
+  evaluate(x);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), theta_.size());
+  for (std::size_t j = 0; j < n_; ++j) {
+    double y[kMaxNetworkOutputs] = {};
+    y[j] = 1.0;
+    Eigen::VectorXd row(theta_.size());
+    apply_transpose(1.0, y, row.data());  // row j of G is G^T e_j
+    G.row(static_cast<Eigen::Index>(j)) = row.transpose();
+  }
+  return G;
+}
+
+void RbfNetwork::save(std::ostream& out) const {
+  const double sizes[3] = {static_cast<double>(m_), static_cast<double>(s_), static_cast<double>(n_)};
+  write_section(out, "rbfn_sizes", sizes);
+  const double mu[1] = {mu_};
+  write_section(out, "rbfn_mu", mu);
+  write_section(out, "rbfn_theta", parameters());
+}
+
+void RbfNetwork::load(std::istream& in) {
+  double sizes[3];
+  read_section(in, "rbfn_sizes", sizes);
+  if (sizes[0] != static_cast<double>(m_) || sizes[1] != static_cast<double>(s_) || sizes[2] != static_cast<double>(n_))
+    throw std::runtime_error("learned state: rbfn sizes " + std::to_string(sizes[0]) + "-" + std::to_string(sizes[1]) +
+                             "-" + std::to_string(sizes[2]) + " differ from this network's " + std::to_string(m_) +
+                             "-" + std::to_string(s_) + "-" + std::to_string(n_));
+  double mu[1];
+  read_section(in, "rbfn_mu", mu);
+  if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: rbfn_mu must be positive");
+  Eigen::VectorXd theta(theta_.size());
+  read_section(in, "rbfn_theta", std::span<double>(theta.data(), num_parameters()));
+  set_parameters(std::span<const double>(theta.data(), num_parameters()));
+  mu_ = mu[0];
+}
+
+}  // namespace armbench::control

@@ -1,0 +1,84 @@
+#pragma once
+// The RBFN of the SFRBFNC (paper eq. 3, Fig. 4) with a bounded output layer and its online
+// Levenberg-Marquardt training (eqs. 5-13).
+//
+// Inputs : x (m values, already mapped by the caller's input scale/offset); for training, the
+//          residual e (n values, the tracking errors e_j(k), eq. 10).
+// Outputs: u_R,j = U tanh(O_j / U), O_j = sum_i w_ij h_i, h_i = exp(-|x - Z_i|^2 / (2 sigma_i^2)).
+//
+// Parameters theta (P = s n + s m + s; 640 for 10-40-5), laid out as
+//   [w_ij at i*n + j | z_ik at s*n + i*m + k | sigma_i at s*n + s*m + i].
+// The Jacobian G = du/dtheta has a structure that makes G G^T (n x n) and G^T y cost O(P):
+//   du_j/dw_ij = s_j h_i,  du_j/dz_ik = s_j w_ij h_i (x_k - z_ik)/sigma_i^2,
+//   du_j/dsigma_i = s_j w_ij h_i |x - Z_i|^2 / sigma_i^3,  s_j = 1 - tanh^2(O_j / U),
+//   (G G^T)_jk = s_j s_k (delta_jk sum_i h_i^2 + sum_i w_ij w_ik c_i),
+//   c_i = h_i^2 |x - Z_i|^2 / sigma_i^4 (1 + |x - Z_i|^2 / sigma_i^2).
+// All buffers are allocated in the constructor; evaluate/train allocate nothing.
+#include <cstddef>
+#include <iosfwd>
+#include <span>
+
+#include <Eigen/Core>
+
+#include "control/controller_params.hpp"
+#include "control/lm_step.hpp"
+
+namespace armbench::control {
+
+class RbfNetwork {
+ public:
+  RbfNetwork(std::size_t inputs, std::size_t outputs, const RbfnParams& params);
+
+  std::size_t num_inputs() const noexcept { return m_; }
+  std::size_t num_hidden() const noexcept { return s_; }
+  std::size_t num_outputs() const noexcept { return n_; }
+  std::size_t num_parameters() const noexcept { return static_cast<std::size_t>(theta_.size()); }
+
+  /// Back to the initial parameters (paper: centres 25, widths 20, weights 0.2) and mu_0.
+  void reset_parameters() noexcept;
+
+  /// Forward pass at the current parameters; caches what training needs. Returns u_R.
+  std::span<const double> evaluate(std::span<const double> x) noexcept;
+  /// u_R of the last evaluate().
+  std::span<const double> output() const noexcept { return {u_.data(), n_}; }
+
+  /// One online LM step at the input of the last evaluate() with residual e (forward gain M,
+  /// mu adapted by eta within bounds). Parameters change only if the step lowers the cost.
+  LmOutcome train_lm(std::span<const double> e) noexcept;
+  /// One steepest-descent step theta += rate * M * G^T e at the last evaluate() input (for the
+  /// LM-vs-steepest-descent comparison). Non-finite candidates are rejected.
+  bool train_steepest_descent(std::span<const double> e, double rate) noexcept;
+
+  double mu() const noexcept { return mu_; }
+  void set_mu(double mu) noexcept { mu_ = mu; }
+  std::span<const double> parameters() const noexcept { return {theta_.data(), num_parameters()}; }
+  /// Replaces theta (size P); widths are clamped to >= min_width.
+  void set_parameters(std::span<const double> theta);
+
+  /// Dense G = du/dtheta (n x P) at x for the current parameters. Allocates (tests, benchmark).
+  Eigen::MatrixXd output_jacobian(std::span<const double> x);
+
+  /// Learned state as text (sizes, mu, theta with 17 significant digits); load checks sizes.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
+  // The interface lm_online_step() drives (see lm_step.hpp).
+  void gram(double gain, SmallMatrix& A) const noexcept;
+  bool propose(double gain, const SmallVector& y) noexcept;
+  bool evaluate_candidate(std::span<double> u_candidate) const noexcept;
+  void accept_candidate() noexcept { theta_.swap(candidate_); }
+
+ private:
+  // Forward pass with parameters p at input x_; writes h, d2, O, u (u_out) and optionally s.
+  void forward(const double* p, double* h, double* d2, double* O, double* u_out) const noexcept;
+  void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
+
+  std::size_t m_, s_, n_;
+  RbfnParams params_;
+  double mu_;
+  Eigen::VectorXd theta_, candidate_;
+  Eigen::VectorXd x_, h_, d2_, O_, u_, slope_, g_;  // caches of the last evaluate()
+  mutable Eigen::VectorXd h_c_, d2_c_, O_c_;        // scratch of evaluate_candidate()
+};
+
+}  // namespace armbench::control
