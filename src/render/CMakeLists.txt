@@ -1,0 +1,32 @@
+# armbench_render: off-screen pictures of the robot (OSMesa behind the RenderSurface interface,
+# libpng), the per-case stills / frame sequence / MP4 and the Case 3 tool-path figure.
+# Link -lOSMesa only, never -lGL (REFERENCE section 5: adding libGL breaks glGetString).
+if(DEFINED ARMBENCH_BUILD_SIM AND NOT ARMBENCH_BUILD_SIM)
+  return()
+endif()
+if(NOT TARGET armbench_model)
+  message(STATUS "render: armbench_model is not present yet, armbench_render is skipped")
+  return()
+endif()
+pkg_check_modules(ARMBENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ARMBENCH_LIBPNG REQUIRED IMPORTED_TARGET libpng)
+
+add_library(armbench_render STATIC
+  image.cpp
+  png_writer.cpp
+  osmesa_surface.cpp
+  camera.cpp
+  mesh.cpp
+  gl_scene_renderer.cpp
+  text_overlay.cpp
+  robot_drawing.cpp
+  run_timeseries.cpp
+  video_encoder.cpp
+  case_renderings.cpp)
+target_include_directories(armbench_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(armbench_render
+  PUBLIC armbench_common armbench_model Eigen3::Eigen
+  PRIVATE PkgConfig::ARMBENCH_OSMESA PkgConfig::ARMBENCH_LIBPNG armbench_warnings)
+# cmd_render.cpp (compiled into the armbench program whatever layers exist) registers the
+# `render` subcommand only when this library is linked.
+target_compile_definitions(armbench_render PUBLIC ARMBENCH_HAVE_RENDER=1)

@@ -1,0 +1,20 @@
+#pragma once
+// Burns short labels (legend, magnification factor, case name) into an Image with a built-in
+// 5x7 pixel font, so pictures explain themselves without a font library.
+//
+// Inputs : text (upper- and lower-case letters render as capitals; digits; space . , - + : = ( ) / % _ ' #),
+//          top-left pixel position, integer scale, colour.
+// Outputs: the pixels of the image; unknown characters draw as a hollow box.
+#include <string_view>
+
+#include "render/image.hpp"
+
+namespace armbench::render {
+
+/// Draws `text`; returns the x just after the last character.
+int draw_text(Image& image, int x, int y, std::string_view text, int scale, Rgb colour);
+
+/// Width in pixels of `text` drawn at `scale`.
+int text_width(std::string_view text, int scale);
+
+}  // namespace armbench::render
