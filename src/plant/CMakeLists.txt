@@ -1,0 +1,10 @@
+# armbench_plant: the simulated robot (Bullet double-precision multibody + DC servo drive trains +
+# motor-shaft encoders).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+add_library(armbench_plant STATIC multibody_world.cpp drive_train.cpp robot_plant.cpp)
+target_link_libraries(armbench_plant
+  PUBLIC armbench_model armbench_common Eigen3::Eigen
+  PRIVATE PkgConfig::BULLET armbench_warnings)
+# Tests and the benchmark reach into Bullet through MultibodyWorld::multibody().
+add_library(armbench_plant_bullet INTERFACE)
+target_link_libraries(armbench_plant_bullet INTERFACE armbench_plant PkgConfig::BULLET)
