@@ -1,0 +1,85 @@
+# The PCI-8136 hardware target (issue 6).
+#   armbench_pci8136_api        the vendor C API header (include/pci8136.h), interface only
+#   armbench_virtual_card_core  the virtual card's behaviour (VirtualCard), robot-agnostic: unit-tested
+#   armbench_virtual_pci8136    the vendor C API implemented by the virtual card on the Bullet plant
+#   armbench_rt_core            config, supervisor, timing statistics, real-time setup (no card calls)
+#   armbench_rt_card            hardware seam, loop, self-test, case run (calls the C API)
+#   armbench-rt                 the program; links the vendor library when ARMBENCH_PCI8136_LIB is
+#                               set, else armbench_virtual_pci8136 (chosen at link time only)
+# Each part is skipped (with a message) until the layers it needs exist.
+find_package(CLI11 REQUIRED)
+
+add_library(armbench_pci8136_api INTERFACE)
+target_include_directories(armbench_pci8136_api INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+add_library(armbench_virtual_card_core STATIC
+  virtual_pci8136/virtual_card.cpp
+  virtual_pci8136/virtual_card_config.cpp)
+target_include_directories(armbench_virtual_card_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(armbench_virtual_card_core
+  PUBLIC armbench_pci8136_api armbench_common
+  PRIVATE armbench_yaml armbench_warnings)
+target_compile_definitions(armbench_virtual_card_core PRIVATE
+  ARMBENCH_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/armbench")
+
+if(ARMBENCH_PCI8136_LIB)
+  add_library(armbench_pci8136 UNKNOWN IMPORTED)
+  set_target_properties(armbench_pci8136 PROPERTIES IMPORTED_LOCATION "${ARMBENCH_PCI8136_LIB}")
+  target_link_libraries(armbench_pci8136 INTERFACE armbench_pci8136_api)
+  message(STATUS "hw: armbench-rt links the vendor PCI-8136 library ${ARMBENCH_PCI8136_LIB}")
+endif()
+
+if(TARGET armbench_plant)
+  add_library(armbench_virtual_pci8136 STATIC
+    virtual_pci8136/plant_robot.cpp
+    virtual_pci8136/pci8136_c_api.cpp)
+  target_link_libraries(armbench_virtual_pci8136
+    PUBLIC armbench_virtual_card_core
+    PRIVATE armbench_plant armbench_warnings)
+  if(NOT ARMBENCH_PCI8136_LIB)
+    add_library(armbench_pci8136 INTERFACE)
+    target_link_libraries(armbench_pci8136 INTERFACE armbench_virtual_pci8136)
+    message(STATUS "hw: armbench-rt links the virtual PCI-8136 (set ARMBENCH_PCI8136_LIB for the vendor library)")
+  endif()
+else()
+  message(STATUS "hw: armbench_plant not present yet, the virtual PCI-8136 is skipped")
+endif()
+
+if(NOT TARGET armbench_model OR NOT TARGET armbench_yaml)
+  message(STATUS "hw: armbench_model not present yet, armbench-rt skipped")
+  return()
+endif()
+add_library(armbench_rt_core STATIC
+  src/hw_config.cpp
+  src/supervisor.cpp
+  src/timing_stats.cpp
+  src/realtime.cpp)
+target_include_directories(armbench_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(armbench_rt_core
+  PUBLIC armbench_pci8136_api armbench_common
+  PRIVATE armbench_yaml armbench_model armbench_warnings)
+
+if(NOT TARGET armbench_case)
+  message(STATUS "hw: armbench_case not present yet, armbench-rt skipped")
+  return()
+endif()
+add_library(armbench_rt_card STATIC
+  src/pci8136_hardware.cpp
+  src/rt_loop.cpp
+  src/self_test.cpp
+  src/rt_run.cpp)
+target_link_libraries(armbench_rt_card
+  PUBLIC armbench_rt_core armbench_case armbench_control
+  PRIVATE armbench_warnings)
+
+if(NOT TARGET armbench_pci8136)
+  message(STATUS "hw: no PCI-8136 library (vendor or virtual) yet, armbench-rt skipped")
+  return()
+endif()
+add_executable(armbench-rt src/main.cpp)
+target_link_libraries(armbench-rt PRIVATE armbench_rt_card armbench_pci8136 CLI11::CLI11 armbench_warnings)
+target_compile_definitions(armbench-rt PRIVATE
+  ARMBENCH_RT_DEFAULT_CONFIG="${CMAKE_INSTALL_FULL_SYSCONFDIR}/armbench/rt.yaml")
+set_target_properties(armbench-rt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/packaging.cmake)

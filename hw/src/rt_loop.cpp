@@ -1,0 +1,79 @@
+#include "rt_loop.hpp"
+
+#include <cmath>
+
+#include "realtime.hpp"
+
+namespace armbench::hw {
+
+LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
+                    const std::vector<experiment::JointSample>& reference, Supervisor& supervisor,
+                    TimingRecorder& timing, experiment::CycleRecord& record, const volatile std::sig_atomic_t& stop,
+                    double period_s) {
+  const auto period_ns = static_cast<long long>(std::llround(period_s * 1e9));
+  const std::size_t n = controller.num_joints();
+  LoopResult result;
+  JointReadings in;
+  experiment::JointSample command{}, fuzzy{}, network{};
+  int consecutive_overruns = 0;
+
+  // The first reading seeds the encoder-jump check; the first deadline is one period away.
+  if ((result.card_error = hw.read(in)) != ERR_NoError) {
+    result.trip.reason = TripReason::CardIo;
+    result.trip.cycle = 0;
+    hw.write_zero();
+    result.zero_written_ns = monotonic_ns();
+    return result;
+  }
+  supervisor.start(in);
+  long long last_read = monotonic_ns();
+  long long deadline = last_read + period_ns;
+
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    sleep_until_ns(deadline);
+    const long long wake = monotonic_ns();
+    const I16 rc = hw.read(in);
+    const long long read_time = monotonic_ns();
+    if (rc != ERR_NoError) {
+      result.card_error = rc;
+      result.trip = Trip{TripReason::CardIo, static_cast<long>(k), -1, double(rc), 0};
+      break;
+    }
+    const double dt = (read_time - last_read) * 1e-9;
+    last_read = read_time;
+    const experiment::JointSample& ref = reference[k];
+    result.trip = supervisor.check(static_cast<long>(k), in, ref, dt, consecutive_overruns,
+                                   controller.fault().active(), stop != 0);
+    if (result.trip.active()) break;
+
+    controller.update(static_cast<std::int64_t>(k), std::span<const double>(ref.data(), n),
+                      std::span<const double>(in.position.data(), n), std::span<double>(command.data(), n));
+    if (const I16 wrc = hw.write(std::span<const double>(command.data(), n))) {
+      result.card_error = wrc;
+      result.trip = Trip{TripReason::CardIo, static_cast<long>(k), -1, double(wrc), 0};
+      break;
+    }
+    const long long end = monotonic_ns();
+    deadline += period_ns;
+    consecutive_overruns = timing.record(wake, end, deadline) ? consecutive_overruns + 1 : 0;
+
+    // Bookkeeping after the write (the vectors were reserved: push_back does not allocate).
+    controller.last_command_parts(std::span<double>(fuzzy.data(), n), std::span<double>(network.data(), n));
+    experiment::JointSample measured{};
+    for (std::size_t i = 0; i < n; ++i) measured[i] = in.position[i];
+    record.t.push_back(static_cast<double>(k) * period_s);
+    record.reference.push_back(ref);
+    record.measured.push_back(measured);
+    record.command.push_back(command);
+    record.fuzzy.push_back(fuzzy);
+    record.network.push_back(network);
+    result.cycles = k + 1;
+  }
+  // A trip is acted on in the cycle it is found: 0 V on every channel now, before anything else.
+  const I16 zrc = hw.write_zero();
+  result.zero_written_ns = monotonic_ns();
+  if (result.card_error == ERR_NoError) result.card_error = zrc;
+  return result;
+}
+
+}  // namespace armbench::hw

@@ -1,0 +1,40 @@
+#pragma once
+// One hardware run of a case: what armbench-rt does without --self-test.
+//
+// Inputs : RtRunOptions: the hardware config, the case YAML (the simulator's own file, read by
+//          armbench_case), the controller name, the learned state (a file, the case's
+//          initial_state_from, or none), the output directory, an optional duration (shorter:
+//          the reference is cut; longer: its last sample is held) and rate override.
+// Order  : everything that can fail on bad input (config, case, reference, controller, learned
+//          state, buffers) is done BEFORE the card is opened; then open, start-pose check (the
+//          robot must rest at the reference's first sample), real-time setup, the loop.
+// Outputs: in `out` (written atomically, also after a trip): metrics.csv (the simulator's schema),
+//          timing.csv (period, |period - nominal|, execution: mean, std, min, max, p99, overruns),
+//          timing_cycles.csv, timeseries_<controller>_c1.csv, learned_<controller>.txt, run.txt
+//          (outcome, trip reason, real-time status). Returns the exit code (exit_codes.hpp).
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "hw_config.hpp"
+
+namespace armbench::hw {
+
+struct RtRunOptions {
+  HwConfig hw;
+  std::filesystem::path case_file;
+  std::string controller;          ///< empty: the case's first controller
+  std::filesystem::path learned_state;  ///< empty: the case's initial_state_from (resolved next to `out`)
+  bool fresh = false;              ///< ignore initial_state_from: start from the initial state
+  std::filesystem::path out = "rt_out";
+  std::optional<double> duration;  ///< s
+  std::optional<double> rate_hz;
+  bool quiet = false;
+};
+
+int run_case_on_hardware(const RtRunOptions& options, const volatile std::sig_atomic_t& stop, std::ostream& err);
+
+}  // namespace armbench::hw

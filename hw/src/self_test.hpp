@@ -1,0 +1,15 @@
+#pragma once
+// armbench-rt --self-test: opens the card (vendor or virtual), reads every configured encoder and
+// the digital inputs, writes 0 V on every D/A channel, closes, and reports on stdout.
+//
+// Inputs : HwConfig. Output: an exit code (kExitOk, kExitNoCard, kExitCardInit, kExitCardIo,
+//          kExitSelfTestFailed when the alarm or an end-limit input is active).
+#include <iosfwd>
+
+#include "hw_config.hpp"
+
+namespace armbench::hw {
+
+int run_self_test(const HwConfig& config, std::ostream& out, std::ostream& err);
+
+}  // namespace armbench::hw

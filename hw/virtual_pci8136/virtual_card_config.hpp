@@ -1,0 +1,79 @@
+#pragma once
+// Configuration of the virtual PCI-8136, read from the YAML file named by the environment variable
+// ARMBENCH_VPCI8136_CONFIG (absent: the defaults below). It is the only way a test influences the
+// virtual card: armbench-rt itself sees nothing but the vendor C API.
+//
+// Inputs : the YAML file (strict: unknown keys, wrong types, NaN are ConfigErrors).
+// Outputs: VirtualCardConfig (robot files and start pose, card presence and init error codes,
+//          D/A resolution, switch geometry, fault injections, an optional D/A write log).
+//
+// Keys (relative paths are relative to the config file's directory):
+//   urdf, actuators        robot model files (default: models/rvm1_slide.* from the working
+//                          directory, else the installed share directory)
+//   physics_dt             plant step, s (default 5e-4)
+//   initial_position       6 values, mm / deg: the pose the simulated robot rests at on power-up
+//   friction, gravity      plant options (default true)
+//   encoder_noise_counts   plant option (default 0)
+//   cards                  number of cards found by _8136_Initial (0 = "no card present")
+//   initial_error          code _8136_Initial returns (default 0); also a_initial_error, p_initial_error
+//   a_initial_delay        seconds _8136_A_Initial takes (the real card took about 1.9 s; default 0)
+//   da_bits                D/A converter resolution (default 12: an estimate, the data sheet
+//                          figure was not found; 12 bit over +-10 V gives 4.88 mV per code)
+//   origin_width           half-width of the origin switch around the D-H zero, mm / deg (default 0.5)
+//   limit_margin           end-limit switches close this far inside the range ends (default 0.5)
+//   write_log              CSV file receiving every D/A write and every fault activation
+//   faults                 list of {kind, t, ...} activated at card time t (s since _8136_Initial):
+//       limit_switch {axis, side: plus|minus}   forces a +EL / -EL input active
+//       alarm        {}                          forces the ALM input active
+//       encoder_jump {axis, counts}              adds `counts` to that counter once
+//       stuck_output {channel, volts}            the D/A channel holds `volts` whatever is written
+//       delay        {seconds}                   every _8136_D_InputA call then sleeps `seconds`
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "virtual_pci8136/simulated_robot.hpp"
+
+namespace armbench::hw {
+
+struct FaultInjection {
+  enum class Kind { LimitSwitch, Alarm, EncoderJump, StuckOutput, Delay } kind = Kind::Alarm;
+  double t = 0.0;          ///< card seconds since _8136_Initial
+  int axis = 0;            ///< limit_switch, encoder_jump
+  bool plus_side = true;   ///< limit_switch
+  std::int64_t counts = 0; ///< encoder_jump
+  int channel = 0;         ///< stuck_output
+  double volts = 0.0;      ///< stuck_output
+  double seconds = 0.0;    ///< delay
+};
+
+const char* to_string(FaultInjection::Kind kind);
+
+struct VirtualCardConfig {
+  std::string urdf;
+  std::string actuators;
+  double physics_dt = 5e-4;
+  std::array<double, kCardAxes> initial_position{};
+  bool friction = true;
+  bool gravity = true;
+  double encoder_noise_counts = 0.0;
+  int cards = 1;
+  int initial_error = 0;
+  int a_initial_error = 0;
+  int p_initial_error = 0;
+  double a_initial_delay = 0.0;
+  int da_bits = 12;
+  double origin_width = 0.5;
+  double limit_margin = 0.5;
+  std::string write_log;
+  std::vector<FaultInjection> faults;
+};
+
+/// Parses a config file (strict).
+VirtualCardConfig load_virtual_card_config(const std::string& path);
+/// The config named by ARMBENCH_VPCI8136_CONFIG, or the defaults with the model files resolved.
+VirtualCardConfig virtual_card_config_from_environment();
+
+}  // namespace armbench::hw
