@@ -67,7 +67,7 @@ std::function<int()> setup_ik(CLI::App& root) {
                             units::m_from_mm(args->xyz[2]));
     auto sol = kinematics::try_solve_ik(p, limits, units::rad_from_deg(args->q6_deg));
     if (const auto* why = std::get_if<std::string>(&sol)) {
-      std::cerr << "unreachable: " << *why << "\n";
+      std::cerr << *why << "\n";  // "unreachable: tool target (...) mm: <condition>"
       return 1;
     }
     const kinematics::JointVector& q = std::get<kinematics::JointVector>(sol);

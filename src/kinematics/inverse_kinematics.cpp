@@ -23,7 +23,7 @@ std::string fmt(double v) {
 }
 
 std::string target_text(const Eigen::Vector3d& p) {
-  return "tool target (" + fmt(units::mm_from_m(p.x())) + ", " + fmt(units::mm_from_m(p.y())) + ", " +
+  return "unreachable: tool target (" + fmt(units::mm_from_m(p.x())) + ", " + fmt(units::mm_from_m(p.y())) + ", " +
          fmt(units::mm_from_m(p.z())) + ") mm";
 }
 
@@ -38,7 +38,7 @@ double wrap(double a) {
 std::variant<JointVector, std::string> try_solve_ik(const Eigen::Vector3d& p, const JointLimits& limits,
                                                     double q6) {
   using namespace rvm1;
-  if (!p.allFinite()) return target_text(p) + " is not finite";
+  if (!p.allFinite()) return target_text(p) + ": not finite";
 
   // Slide rule: the waist axis stands h(z) behind the target along the rail (x0).
   const double h = slide_lead(p.z());
@@ -51,7 +51,7 @@ std::variant<JointVector, std::string> try_solve_ik(const Eigen::Vector3d& p, co
   const double dx = h, dy = p.y();
   const double rho = std::hypot(dx, dy);  // horizontal distance waist axis -> tool point
   if (rho < 1e-9)
-    return target_text(p) + " unreachable: it lies on the waist axis (waist angle undefined)";
+    return target_text(p) + ": it lies on the waist axis (waist angle undefined)";
   q[1] = std::atan2(dx, -dy);
 
   // The tool axis is horizontal, so the wrist-pitch centre is kWristToTool short of the target
@@ -62,10 +62,10 @@ std::variant<JointVector, std::string> try_solve_ik(const Eigen::Vector3d& p, co
   const double dist = std::hypot(wr, wz);
   const double reach = kUpperArm + kForearm, inner = std::abs(kUpperArm - kForearm);
   if (dist > reach)
-    return target_text(p) + " unreachable: out of reach, the wrist centre is " + fmt(units::mm_from_m(dist)) +
+    return target_text(p) + ": out of reach, the wrist centre is " + fmt(units::mm_from_m(dist)) +
            " mm from the shoulder axis, beyond the arm's reach of " + fmt(units::mm_from_m(reach)) + " mm";
   if (dist < inner)
-    return target_text(p) + " unreachable: too close, the wrist centre is " + fmt(units::mm_from_m(dist)) +
+    return target_text(p) + ": too close, the wrist centre is " + fmt(units::mm_from_m(dist)) +
            " mm from the shoulder axis, inside the arm's inner limit of " + fmt(units::mm_from_m(inner)) + " mm";
   const double cos_delta = std::clamp((dist * dist - kUpperArm * kUpperArm - kForearm * kForearm) /
                                           (2.0 * kUpperArm * kForearm),
@@ -81,7 +81,7 @@ std::variant<JointVector, std::string> try_solve_ik(const Eigen::Vector3d& p, co
     const int i = *bad;
     const JointKind kind = kJointKinds[i];
     const std::string unit(units::controller_unit_name(kind));
-    return target_text(p) + " unreachable: joint " + std::string(kJointLabels[i]) + " (" + kJointNames[i] +
+    return target_text(p) + ": joint " + std::string(kJointLabels[i]) + " (" + kJointNames[i] +
            ") = " + fmt(units::to_controller(kind, q[i])) + " " + unit + " outside its limits [" +
            fmt(units::to_controller(kind, limits.lower[i])) + ", " +
            fmt(units::to_controller(kind, limits.upper[i])) + "] " + unit;

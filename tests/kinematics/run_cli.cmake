@@ -1,8 +1,9 @@
 # Runs one armbench command and checks its exit status, the first line of stdout and stderr.
-# -DBIN=<armbench> -DARGS=<;-list> -DEXPECT_RC=<n> [-DFIRST_LINE=<regex>] [-DSTDERR=<regex>]
+# -DBIN=<armbench> -DARGS=<arguments separated by |> -DEXPECT_RC=<n|nonzero> [-DFIRST_LINE=<regex>] [-DSTDERR=<regex>]
 # [-DSTDOUT_EMPTY=1]
+string(REPLACE "|" ";" ARGS "${ARGS}")
 execute_process(COMMAND ${BIN} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc STREQUAL EXPECT_RC)
+if((EXPECT_RC STREQUAL "nonzero" AND rc EQUAL 0) OR (NOT EXPECT_RC STREQUAL "nonzero" AND NOT rc STREQUAL EXPECT_RC))
   message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstdout: ${out}\nstderr: ${err}")
 endif()
 string(REGEX REPLACE "\n.*" "" first "${out}")

@@ -126,7 +126,7 @@ TEST(JointReferenceTable, UnreachableViaAndWrongDimensionAreErrors) {
                                         ak::rvm1_default_limits());
     FAIL() << "no error";
   } catch (const ak::UnreachableError& e) {
-    EXPECT_NE(std::string(e.what()).find("via point 1: tool target (300.000, -900.000, 300.000) mm"),
+    EXPECT_NE(std::string(e.what()).find("via point 1: unreachable: tool target (300.000, -900.000, 300.000) mm"),
               std::string::npos)
         << e.what();
   }
