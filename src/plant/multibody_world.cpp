@@ -171,6 +171,7 @@ MultibodyWorld::MultibodyWorld(const model::RobotModel& model, const MultibodyOp
   body_->setMaxCoordinateVelocity(1e4);  // default 100 rad/s would clamp the motor-side speeds
   body_->setHasSelfCollision(options_.self_collision);
   world_->addMultiBody(body_);
+  world_->getSolverInfo().m_numIterations = options_.solver_iterations;
   world_->setGravity(btVector3(0, 0, options_.gravity ? -9.81 : 0.0));
 
   for (std::size_t a = 0; a < kNumJoints; ++a) {
@@ -191,8 +192,11 @@ MultibodyWorld::MultibodyWorld(const model::RobotModel& model, const MultibodyOp
     }
   }
 
-  // 4. Colliders (only useful with self-collision: there is nothing else in the world).
-  if (options_.self_collision) {
+  // 4. Colliders. Always built: Bullet solves a multibody constraint (joint limits, friction
+  // motors) only inside the simulation island of the link's collider, and a link without a
+  // collider has island -1, so its constraints would be silently skipped. Without self-collision
+  // the colliders collide with nothing (mask 0): there is nothing else in the world.
+  if (options_.colliders) {
     for (std::size_t b = 0; b < n_bodies; ++b) {
       auto compound = std::make_unique<btCompoundShape>();
       for (std::size_t li = 0; li < n_links; ++li) {
@@ -212,7 +216,9 @@ MultibodyWorld::MultibodyWorld(const model::RobotModel& model, const MultibodyOp
       auto col = std::make_unique<btMultiBodyLinkCollider>(body_, static_cast<int>(b) - 1);
       col->setCollisionShape(compound.get());
       impl_->shapes.push_back(std::move(compound));
-      world_->addCollisionObject(col.get(), kArmGroup, kArmGroup);
+      col->setWorldTransform(btTransform::getIdentity());
+      if (b == 0) col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world_->addCollisionObject(col.get(), kArmGroup, options_.self_collision ? kArmGroup : 0);
       if (b == 0)
         body_->setBaseCollider(col.get());
       else

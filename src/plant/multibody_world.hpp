@@ -9,7 +9,8 @@
 //    rotParentToThis = rot(offsetInB) * rot(offsetInA)^-1, pivot offsets as in URDF2Bullet.cpp;
 //  - linear/angular damping 0 (Bullet defaults to 0.04), sleeping off, coordinate velocity clamp
 //    raised from 100 to 1e4, joint limits enforced with btMultiBodyJointLimitConstraint;
-//  - collision primitives as compound shapes; self-collision only when asked.
+//  - collision primitives as compound shapes on every body (Bullet solves multibody constraints
+//    only in a collider's simulation island); they collide only with self-collision on.
 // Joint-side Coulomb/Stribeck friction is a velocity motor with target 0 whose impulse bound is the
 // friction force times dt (the way pybullet models joint friction): it sticks exactly below
 // break-away, which a smooth friction law cannot do.
@@ -34,7 +35,8 @@ struct MultibodyOptions {
   bool self_collision = false;
   bool joint_limits = true;
   bool joint_friction = false;  ///< create the friction motors (bounds set by set_friction_limit)
-  bool colliders = true;        ///< collision shapes (needed only for contacts; off = bare dynamics)
+  int solver_iterations = 10;   ///< Bullet's constraint solver iterations (its default)
+  bool colliders = true;        ///< collision shapes; needed for limits and friction (island bookkeeping)
   std::array<bool, kNumJoints> locked{};  ///< a locked joint becomes a fixed joint at its lock position
   std::array<double, kNumJoints> lock_position{};  ///< SI, used for locked joints
 };

@@ -22,6 +22,9 @@ MultibodyOptions world_options(const PlantOptions& o) {
   m.self_collision = o.self_collision;
   m.joint_limits = true;
   m.joint_friction = o.friction;
+  // Bullet's default 10 iterations leave the friction motors a velocity residual that creeps a
+  // stuck joint by up to 2e-5 rad in 0.5 s; 100 bring it below 1e-11 (measured, models/README.md).
+  m.solver_iterations = 100;
   return m;
 }
 

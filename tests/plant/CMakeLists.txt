@@ -1,0 +1,16 @@
+# Tests that the plant is physics: Bullet frames vs URDF (and D-H), a free pendulum against its
+# analytic period and energy, static gravity torques, backlash, friction break-away, saturation,
+# encoders, determinism.
+add_executable(test_plant
+  test_multibody_frames.cpp
+  test_pendulum.cpp
+  test_gravity_torque.cpp
+  test_drive_train.cpp
+  test_robot_plant.cpp)
+target_link_libraries(test_plant PRIVATE armbench_plant GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_plant PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET armbench_kinematics)
+  target_link_libraries(test_plant PRIVATE armbench_kinematics)
+  target_compile_definitions(test_plant PRIVATE ARMBENCH_HAVE_KINEMATICS=1)
+endif()
+gtest_discover_tests(test_plant PROPERTIES LABELS "plant")
