@@ -95,9 +95,17 @@ TEST(Pendulum, SmallAngleSwingMatchesTheAnalyticPeriod) {
   EXPECT_NEAR(measured / period, 1.0, 0.01) << "analytic " << period << " s, measured " << measured << " s";
 }
 
-TEST(Pendulum, EnergyIsConservedOverTenSeconds) {
+// Bullet integrates with symplectic Euler: the energy error oscillates with a bound of about
+// omega dt / 2 of the swing energy instead of drifting. So: at dt = 1e-4 s every sample is within
+// 0.1 %; at the default 5e-4 s the samples stray by ~0.18 % (measured) but the one-second mean
+// does not drift.
+struct EnergyRun {
+  double max_deviation;  // max |E - E0| / swing energy
+  double drift;          // |mean E over the last second - mean over the first| / swing energy
+};
+
+EnergyRun swing_energy(double dt) {
   const auto& m = plant_test::rvm1();
-  const double dt = 1e-4;
   auto world = make_world();
   const double amplitude = 30.0 * std::numbers::pi / 180;  // a real swing, not a twitch
   world.set_state({0, 0, 0, kHanging + amplitude, 0, 0}, {});
@@ -109,14 +117,29 @@ TEST(Pendulum, EnergyIsConservedOverTenSeconds) {
   };
   const double e0 = energy();
   const double swing = e0 - e_eq;  // the oscillation's energy: the meaningful scale
-  ASSERT_GT(swing, 0.1);
-  double worst = 0.0;
-  for (int k = 1; k <= static_cast<int>(10.0 / dt); ++k) {
+  EXPECT_GT(swing, 0.1);
+  const int n = static_cast<int>(std::lround(10.0 / dt)), per_second = static_cast<int>(std::lround(1.0 / dt));
+  double worst = 0.0, first = 0.0, last = 0.0;
+  for (int k = 1; k <= n; ++k) {
     world.step(dt);
-    if (k % 10 == 0) worst = std::max(worst, std::abs(energy() - e0));
+    const double e = energy();
+    worst = std::max(worst, std::abs(e - e0));
+    if (k <= per_second) first += e / per_second;
+    if (k > n - per_second) last += e / per_second;
   }
-  RecordProperty("max_relative_energy_error", std::to_string(worst / swing));
-  EXPECT_LT(worst / swing, 1e-3) << "max |E - E0| = " << worst << " J of " << swing << " J";
+  return {worst / swing, std::abs(last - first) / swing};
+}
+
+TEST(Pendulum, EnergyIsConservedOverTenSeconds) {
+  const auto fine = swing_energy(1e-4);
+  RecordProperty("max_relative_energy_error_dt_1e-4", std::to_string(fine.max_deviation));
+  EXPECT_LT(fine.max_deviation, 1e-3);
+  EXPECT_LT(fine.drift, 1e-3);
+  const auto standard = swing_energy(5e-4);
+  RecordProperty("max_relative_energy_error_dt_5e-4", std::to_string(standard.max_deviation));
+  RecordProperty("relative_energy_drift_dt_5e-4", std::to_string(standard.drift));
+  EXPECT_LT(standard.drift, 1e-3);
+  EXPECT_LT(standard.max_deviation, 5e-3);
 }
 
 }  // namespace

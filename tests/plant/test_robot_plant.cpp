@@ -224,3 +224,23 @@ TEST(RobotPlant, LinkFramesFollowTheJoints) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RobotPlant, JointLimitsStopTheJoint) {
+  // Drives removed, gravity off: a torque pushing the elbow past its +10 deg stop is held there.
+  PlantOptions o;
+  o.actuators = false;
+  o.gravity = false;
+  o.friction = false;
+  auto p = make(o);
+  p.reset(kHome);
+  p.set_external_torque(std::array<double, 6>{0, 0, 0, 5.0, 0, 0});
+  p.advance(1.0);
+  const double upper = p.model().actuated_joint(3).upper;
+  EXPECT_NEAR(p.joint_state(3).q, upper, 2e-3);  // at the stop (constraint softness allowed)
+  EXPECT_LT(p.joint_state(3).q, upper + 2e-3);
+  EXPECT_LT(std::abs(p.joint_state(3).qd), 1e-2);
+}
+
+}  // namespace
