@@ -1,0 +1,29 @@
+# Case 1 of the paper: joint-space trajectory planning. A cubic through five desired positions on
+# a sinusoidal curve for every controlled joint, repeated over learning cycles from the same start,
+# carrying the learned state (README.md explains every choice).
+case: case1
+description: "joint-space cubic through five points on one sine period (J1..J5), learning cycles"
+model:
+  urdf: ../models/rvm1_slide.urdf
+  actuators: ../models/rvm1_slide.actuators.yaml
+plant:
+  physics_dt: 0.0005          # s, 10 physics steps per control sample
+  friction: true
+  gravity: true
+  encoder_noise_counts: 0.0   # quantization only (the paper's encoders)
+control_rate_hz: 200          # paper section 4
+seed: 1
+trajectory:
+  kind: joint_sine
+  centre_tool_mm: [400, -400, 400]   # centre pose = IK of a mid-workspace tool point
+  amplitude: [40, 15, 15, 10, 15, 0] # J1 mm, J2..J6 deg (J6 wrist roll held still)
+  period_s: 4.0
+  hold_s: 0.5                        # rest at the centre pose after the motion
+cycles: 1                            # baselines without learning: one cycle
+parameters: {}                       # the paper's defaults (control/controller_params.hpp)
+controllers:
+  flc: {}
+  pid: {}
+  sofc: {cycles: 5, long_run_cycles: 10}      # the paper: five learning cycles
+  sfrbfnc: {cycles: 2, long_run_cycles: 10}   # the paper: two learning cycles
+  hfnc: {cycles: 5, long_run_cycles: 10}      # HFNC [16] needed four online cycles after one offline

@@ -1,0 +1,31 @@
+# Case 2 of the paper: point-to-point motion in the workspace from (300, -240, 300) mm to
+# (500, -480, 570) mm within 2.5 s, then hold 2.5 s; one learning cycle starting from what each
+# controller learned in Case 1.
+case: case2
+description: "point to point (300,-240,300) -> (500,-480,570) mm in 2.5 s, hold 2.5 s, from Case 1's state"
+model:
+  urdf: ../models/rvm1_slide.urdf
+  actuators: ../models/rvm1_slide.actuators.yaml
+plant:
+  physics_dt: 0.0005
+  friction: true
+  gravity: true
+  encoder_noise_counts: 0.0
+control_rate_hz: 200
+seed: 1
+trajectory:
+  kind: point_to_point
+  start_mm: [300, -240, 300]
+  end_mm: [500, -480, 570]
+  move_s: 2.5
+  hold_s: 2.5
+  interpolation: joint_cubic   # IK of both points, rest-to-rest cubic per joint (README.md)
+initial_state_from: case1      # <results>/case1/learned_<controller>.txt
+cycles: 1
+parameters: {}
+controllers:
+  flc: {}
+  pid: {}
+  sofc: {}
+  sfrbfnc: {}
+  hfnc: {}

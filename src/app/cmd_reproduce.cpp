@@ -1,0 +1,103 @@
+// `armbench reproduce --out results`: the paper's Cases 1-3 in order (src/experiment).
+#include <iostream>
+
+#include "app/command_registry.hpp"
+
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+#include <cstdio>
+#include <memory>
+
+#include "experiment/case_config.hpp"
+#include "experiment/cli_support.hpp"
+#include "experiment/reproduction.hpp"
+#include "experiment/staging_dir.hpp"
+#include "experiment/thresholds.hpp"
+#include "model/robot_model.hpp"
+#ifdef ARMBENCH_HAVE_RENDER
+#include "render/case_renderings.hpp"
+#endif
+
+namespace {
+
+using namespace armbench;
+
+struct ReproduceArgs {
+  std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds;
+  double margin = 1.5, floor = 1e-3;
+  bool quiet = false, no_render = false;
+  int jobs = 2;
+};
+
+std::function<int()> setup_reproduce(CLI::App& root) {
+  auto a = std::make_shared<ReproduceArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "reproduce", "Run the paper's Cases 1-3 (2 and 3 from Case 1's learned state) and compare with the paper");
+  cmd->add_option("--out", a->out, "results directory (default results)");
+  cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
+  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  cmd->add_flag("--no-render", a->no_render, "skip the stills / frames / video");
+  cmd->add_option("--check-thresholds", a->check_thresholds,
+                  "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
+  cmd->add_option("--write-thresholds", a->write_thresholds,
+                  "write a thresholds YAML from this run (bound = max(margin x value, floor))");
+  cmd->add_option("--margin", a->margin, "margin for --write-thresholds (default 1.5)")->check(CLI::PositiveNumber);
+  cmd->add_option("--floor", a->floor, "smallest bound for --write-thresholds, mm or deg (default 0.001)")
+      ->check(CLI::NonNegativeNumber);
+  return [a]() -> int {
+    std::optional<experiment::Thresholds> thresholds;
+    if (!a->check_thresholds.empty()) thresholds = experiment::load_thresholds(a->check_thresholds);
+    experiment::ReproduceOptions o;
+    o.experiments_dir = a->experiments;
+    o.out = a->out;
+    o.quiet = a->quiet;
+    o.jobs = a->jobs;
+    o.command_line = "armbench reproduce --out " + a->out;
+    const experiment::ReproduceResult r = experiment::run_reproduction(o);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
+                  r.cases.size(), r.simulated_time_s, r.wall_time_s,
+                  r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, a->jobs);
+    std::cout << line;
+    for (const auto& c : r.report.claims) {
+      std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
+                << " (" << c.numbers << ")\n";
+    }
+#ifdef ARMBENCH_HAVE_RENDER
+    if (!a->no_render) {
+      for (const auto& c : r.cases) {
+        try {
+          const auto model = model::load_urdf(
+              experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
+          render::RenderOptions ro;
+          render::write_case_renderings(model, c.dir, ro);
+        } catch (const std::exception& e) {
+          std::cerr << "armbench: warning: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+        }
+      }
+    }
+#endif
+    if (!a->write_thresholds.empty()) {
+      std::vector<experiment::CaseMetrics> cm;
+      for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
+      experiment::write_file_atomically(a->write_thresholds, experiment::make_thresholds_yaml(cm, a->margin, a->floor));
+      std::cout << "wrote " << a->write_thresholds << "\n";
+    }
+    if (thresholds) {
+      int failed = 0;
+      for (const auto& c : r.cases)
+        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
+      if (failed > 0) {
+        std::cout << "regression: " << failed << " bound(s) exceeded\n";
+        return 3;
+      }
+    }
+    return 0;
+  };
+}
+
+const bool registered = armbench::app::register_command("reproduce", setup_reproduce);
+
+}  // namespace
+#endif

@@ -1,0 +1,85 @@
+// `armbench run CASE.yaml --out DIR`: one case of the paper on the simulator (src/experiment).
+#include <iostream>
+
+#include "app/command_registry.hpp"
+
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+#include <memory>
+
+#include "experiment/case_config.hpp"
+#include "experiment/case_runner.hpp"
+#include "experiment/cli_support.hpp"
+#include "experiment/thresholds.hpp"
+#include "model/robot_model.hpp"
+#ifdef ARMBENCH_HAVE_RENDER
+#include "render/case_renderings.hpp"
+#endif
+
+namespace {
+
+using namespace armbench;
+
+struct RunArgs {
+  std::string case_file, out, controllers, initial_state, check_thresholds;
+  int cycles = 0;
+  long long seed = -1;
+  bool quiet = false, no_render = false;
+  int jobs = 2;
+};
+
+std::function<int()> setup_run(CLI::App& root) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
+  cmd->add_option("case", args->case_file, "case YAML, e.g. experiments/case1.yaml")->required();
+  cmd->add_option("--out", args->out, "results directory (replaced only when the run succeeds)")->required();
+  cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
+  cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "override the case's seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--initial-state", args->initial_state,
+                  "directory with learned_<controller>.txt (overrides initial_state_from)");
+  cmd->add_option("--check-thresholds", args->check_thresholds,
+                  "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
+  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  cmd->add_flag("--no-render", args->no_render, "skip the stills / frames / video");
+  return [args]() -> int {
+    experiment::RunOptions o;
+    o.out = args->out;
+    o.controllers = experiment::split_list(args->controllers);
+    if (args->cycles > 0) o.cycles = args->cycles;
+    if (args->seed >= 0) o.seed = static_cast<std::uint64_t>(args->seed);
+    if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
+    o.quiet = args->quiet;
+    o.jobs = args->jobs;
+    o.command_line = "armbench run " + args->case_file + " --out " + args->out;
+    std::optional<experiment::Thresholds> thresholds;
+    if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
+    const experiment::CaseResult r = experiment::run_case(args->case_file, o);
+    if (!args->quiet) {
+      std::cerr << "[" << r.case_name << "] wrote " << r.dir.string() << ": simulated " << r.simulated_time_s
+                << " s in " << r.wall_time_s << " s wall (real-time factor "
+                << (r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0) << ")\n";
+    }
+#ifdef ARMBENCH_HAVE_RENDER
+    if (!args->no_render) {
+      try {
+        render::RenderOptions ro;
+        const auto model = model::load_urdf(experiment::load_case(args->case_file).urdf.string());
+        render::write_case_renderings(model, r.dir, ro);
+      } catch (const std::exception& e) {
+        std::cerr << "armbench: warning: rendering failed (numbers kept): " << e.what() << "\n";
+      }
+    }
+#endif
+    if (thresholds) {
+      return experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0 ? 3 : 0;
+    }
+    return 0;
+  };
+}
+
+const bool registered = armbench::app::register_command("run", setup_run);
+
+}  // namespace
+#endif

@@ -1,0 +1,59 @@
+# The experiment layer, two targets:
+#   armbench_case        case YAML -> configs, reference generation (trajectory + IK), controller
+#                        construction, metrics, CSV / learned-state / manifest writing, thresholds,
+#                        paper comparison. NO Bullet: the hardware target links it too.
+#   armbench_experiment  the simulator runner: drives plant::RobotPlant under a zero-order hold.
+# Each is skipped (with a message) until the layers it builds on exist, so the tree configures at
+# every commit.
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+pkg_check_modules(ARMBENCH_VER_URDFDOM QUIET urdfdom)
+pkg_check_modules(ARMBENCH_VER_BULLET QUIET bullet-float64)
+pkg_check_modules(ARMBENCH_VER_YAMLCPP QUIET yaml-cpp)
+
+set(_case_needs armbench_yaml armbench_control armbench_kinematics armbench_trajectory armbench_model)
+foreach(dep ${_case_needs})
+  if(NOT TARGET ${dep})
+    message(STATUS "experiment: ${dep} not present yet, armbench_case and armbench_experiment skipped")
+    return()
+  endif()
+endforeach()
+
+add_library(armbench_case STATIC
+  case_config.cpp
+  controller_yaml.cpp
+  reference.cpp
+  metrics.cpp
+  timeseries_csv.cpp
+  staging_dir.cpp
+  manifest.cpp
+  thresholds.cpp
+  paper_comparison.cpp
+  learned_state.cpp
+  results_report.cpp
+  cli_support.cpp)
+target_link_libraries(armbench_case
+  PUBLIC armbench_common armbench_yaml armbench_control armbench_kinematics armbench_trajectory
+         armbench_model nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE OpenSSL::Crypto armbench_warnings)
+target_compile_definitions(armbench_case PRIVATE
+  ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ARMBENCH_YAMLCPP_VERSION="${ARMBENCH_VER_YAMLCPP_VERSION}"
+  ARMBENCH_URDFDOM_VERSION="${ARMBENCH_VER_URDFDOM_VERSION}"
+  ARMBENCH_BULLET_VERSION="${ARMBENCH_VER_BULLET_VERSION}")
+
+if(NOT TARGET armbench_plant)
+  message(STATUS "experiment: armbench_plant not present yet, armbench_experiment skipped")
+  return()
+endif()
+add_library(armbench_experiment STATIC
+  simulation_runner.cpp
+  case_runner.cpp
+  reproduction.cpp)
+pkg_check_modules(ARMBENCH_EXP_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+target_link_libraries(armbench_experiment
+  PUBLIC armbench_case armbench_plant Threads::Threads
+  PRIVATE PkgConfig::ARMBENCH_EXP_BULLET armbench_warnings)
+# Lets src/app/cmd_run.cpp and cmd_reproduce.cpp compile their bodies only when this layer exists.
+target_compile_definitions(armbench_experiment PUBLIC ARMBENCH_HAVE_EXPERIMENT=1)

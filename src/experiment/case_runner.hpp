@@ -1,0 +1,49 @@
+#pragma once
+// Runs one case file on the simulator and writes its results directory.
+//
+// Inputs : the case YAML and RunOptions (output directory, controller selection, cycle and seed
+//          overrides, where learned state comes from, parallelism, progress).
+// Work   : everything that can be wrong with the input (YAML, model files, reachability, joint
+//          limits, learned-state files) is checked before anything runs. Each controller is an
+//          independent job (own plant, own controller, cycles in sequence, learned state carried
+//          across cycles); jobs run on `jobs` threads; every job is deterministic and outputs are
+//          written afterwards in the case file's controller order, so results do not depend on
+//          the thread count.
+// Output : <out>/metrics.csv, timeseries_<controller>_c<cycle>.csv, learned_<controller>.txt (after
+//          the reported cycle: the paper's count; what later cases load) and, for long runs,
+//          learned_<controller>_final.txt, manifest.json. Written to a temporary sibling and
+//          renamed on success: a failed run leaves no half-written <out>.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment/metrics.hpp"
+
+namespace armbench::experiment {
+
+struct RunOptions {
+  std::filesystem::path out;
+  std::vector<std::string> controllers;     ///< empty: every controller of the case
+  std::optional<int> cycles;                ///< override: run exactly N cycles (no long run)
+  std::optional<std::uint64_t> seed;        ///< override of the case's seed
+  std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
+  bool quiet = false;
+  int jobs = 2;
+  std::string command_line;
+};
+
+struct CaseResult {
+  std::string case_name;
+  std::filesystem::path dir;
+  std::vector<MetricsRow> rows;
+  std::map<std::string, int> reported_cycles;
+  double wall_time_s = 0.0;
+  double simulated_time_s = 0.0;
+};
+
+CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+}  // namespace armbench::experiment

@@ -1,0 +1,102 @@
+#include "experiment/manifest.hpp"
+
+#include <openssl/evp.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#ifndef ARMBENCH_SOURCE_DIR
+#define ARMBENCH_SOURCE_DIR "."
+#endif
+#ifndef ARMBENCH_YAMLCPP_VERSION
+#define ARMBENCH_YAMLCPP_VERSION "unknown"
+#endif
+#ifndef ARMBENCH_URDFDOM_VERSION
+#define ARMBENCH_URDFDOM_VERSION "unknown"
+#endif
+#ifndef ARMBENCH_BULLET_VERSION
+#define ARMBENCH_BULLET_VERSION "unknown"
+#endif
+
+namespace armbench::experiment {
+
+std::string sha256_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + file.string() + " to hash it");
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
+    throw std::runtime_error("OpenSSL SHA-256 initialisation failed");
+  std::array<char, 65536> buf{};
+  while (in) {
+    in.read(buf.data(), buf.size());
+    const std::streamsize n = in.gcount();
+    if (n > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(n)) != 1)
+      throw std::runtime_error("OpenSSL SHA-256 update failed");
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("OpenSSL SHA-256 failed");
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex;
+  for (unsigned int i = 0; i < len; ++i) {
+    hex.push_back(kHex[md[i] >> 4]);
+    hex.push_back(kHex[md[i] & 0xF]);
+  }
+  return hex;
+}
+
+std::string git_commit(const std::filesystem::path& dir) {
+  const std::string cmd = "git -C '" + dir.string() + "' rev-parse HEAD 2>/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return "unknown";
+  char buf[128] = {0};
+  std::string out;
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  const int rc = ::pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  if (rc != 0 || out.size() != 40) return "unknown";
+  return out;
+}
+
+std::map<std::string, std::string> build_library_versions() {
+  return {
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                    std::to_string(EIGEN_MINOR_VERSION)},
+      {"yaml-cpp", ARMBENCH_YAMLCPP_VERSION},
+      {"urdfdom", ARMBENCH_URDFDOM_VERSION},
+      {"bullet (pkg-config)", ARMBENCH_BULLET_VERSION},
+      {"openssl", OpenSSL_version(OPENSSL_VERSION)},
+#if defined(__clang__)
+      {"compiler", "clang " __clang_version__},
+#elif defined(__GNUC__)
+      {"compiler", "gcc " __VERSION__},
+#endif
+  };
+}
+
+nlohmann::json make_manifest(const ManifestInputs& in) {
+  nlohmann::json j;
+  j["case"] = in.case_name;
+  j["git_commit"] = git_commit(ARMBENCH_SOURCE_DIR);
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& f : in.input_files) {
+    files.push_back({{"path", f.string()}, {"sha256", sha256_file(f)}});
+  }
+  j["input_files"] = files;
+  j["seed"] = in.seed;
+  auto versions = build_library_versions();
+  for (const auto& [k, v] : in.extra_versions) versions[k] = v;
+  j["library_versions"] = versions;
+  j["controllers"] = in.controllers;
+  j["wall_time_s"] = in.wall_time_s;
+  j["simulated_time_s"] = in.simulated_time_s;
+  j["real_time_factor"] = in.wall_time_s > 0 ? in.simulated_time_s / in.wall_time_s : 0.0;
+  if (!in.command_line.empty()) j["command_line"] = in.command_line;
+  return j;
+}
+
+}  // namespace armbench::experiment

@@ -1,0 +1,243 @@
+#include "experiment/paper_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+namespace armbench::experiment {
+
+namespace {
+
+std::string num(double v, const char* fmt = "%.6f") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+const CaseRun* find_run(const std::vector<CaseRun>& runs, const std::string& name) {
+  for (const CaseRun& r : runs)
+    if (r.case_name == name) return &r;
+  return nullptr;
+}
+
+int reported_cycle(const CaseRun& run, const std::string& controller) {
+  auto it = run.reported_cycles.find(controller);
+  return it == run.reported_cycles.end() ? 1 : it->second;
+}
+
+const MetricsRow* reported_metric(const CaseRun& run, const std::string& controller, const std::string& channel) {
+  return find_metric(run.rows, controller, reported_cycle(run, controller), channel);
+}
+
+int max_cycle(const std::vector<MetricsRow>& rows, const std::string& controller) {
+  int m = 0;
+  for (const MetricsRow& r : rows)
+    if (r.controller == controller) m = std::max(m, r.cycle);
+  return m;
+}
+
+}  // namespace
+
+const std::vector<PaperValue>& paper_results() {
+  static const std::vector<PaperValue> v = {
+      {"case1", "J3", "deg", "sofc", 5, 0.0781, 0.0215},    {"case1", "J3", "deg", "sfrbfnc", 2, 0.0178, 0.0068},
+      {"case2", "J1", "mm", "sofc", 1, 0.0171, 0.0095},     {"case2", "J1", "mm", "sfrbfnc", 1, 0.0105, 0.0021},
+      {"case2", "J2", "deg", "sofc", 1, 0.0614, 0.0167},    {"case2", "J2", "deg", "sfrbfnc", 1, 0.0131, 0.0049},
+      {"case3", "J4", "deg", "sofc", 1, 0.2485, 0.0480},    {"case3", "J4", "deg", "sfrbfnc", 1, 0.1370, 0.0186},
+      {"case3", "J5", "deg", "sofc", 1, 0.2998, 0.0629},    {"case3", "J5", "deg", "sfrbfnc", 1, 0.2258, 0.0239},
+      {"case3", "X", "mm", "sofc", 1, 1.1508, 0.2012},      {"case3", "X", "mm", "sfrbfnc", 1, 0.4690, 0.0727},
+      {"case3", "Y", "mm", "sofc", 1, 0.3418, 0.0525},      {"case3", "Y", "mm", "sfrbfnc", 1, 0.1538, 0.0212},
+      {"case3", "Z", "mm", "sofc", 1, 1.2507, 0.1680},      {"case3", "Z", "mm", "sfrbfnc", 1, 0.3665, 0.0629},
+  };
+  return v;
+}
+
+const std::map<std::string, int>& paper_cycle_counts() {
+  static const std::map<std::string, int> m = {{"sofc", 5}, {"sfrbfnc", 2}};
+  return m;
+}
+
+std::optional<int> cycles_to_reasonable(const std::vector<MetricsRow>& rows, const std::string& controller,
+                                        const std::vector<std::string>& channels, double tolerance) {
+  const int n = max_cycle(rows, controller);
+  if (n < 2) return std::nullopt;
+  std::map<std::string, double> best;
+  for (const std::string& ch : channels) {
+    double b = std::numeric_limits<double>::infinity();
+    for (int c = 1; c <= n; ++c)
+      if (const MetricsRow* r = find_metric(rows, controller, c, ch)) b = std::min(b, r->rms_error);
+    best[ch] = b;
+  }
+  for (int c = 1; c <= n; ++c) {
+    bool ok = true;
+    for (const std::string& ch : channels) {
+      const MetricsRow* r = find_metric(rows, controller, c, ch);
+      if (r == nullptr || r->rms_error > (1.0 + tolerance) * best[ch]) ok = false;
+    }
+    if (ok) return c;
+  }
+  return n;
+}
+
+std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs) {
+  std::vector<ComparisonRow> out;
+  for (const PaperValue& p : paper_results()) {
+    const CaseRun* run = find_run(runs, p.case_name);
+    const MetricsRow* m = run ? find_metric(run->rows, p.controller, p.cycle, p.channel) : nullptr;
+    for (int which = 0; which < 2; ++which) {
+      ComparisonRow r{p.case_name, p.channel, p.unit, p.controller, which == 0 ? "max_abs_error" : "rms_error",
+                      which == 0 ? p.max_abs_error : p.rms_error, std::nullopt, std::nullopt};
+      if (m) {
+        r.ours = which == 0 ? m->max_abs_error : m->rms_error;
+        r.ratio = *r.ours / r.paper;
+      }
+      out.push_back(r);
+    }
+  }
+  if (const CaseRun* c1 = find_run(runs, "case1")) {
+    for (const auto& [controller, paper_cycles] : paper_cycle_counts()) {
+      ComparisonRow r{"case1", "J1-J5", "cycles", controller, "cycles_to_reasonable",
+                      static_cast<double>(paper_cycles), std::nullopt, std::nullopt};
+      if (auto c = cycles_to_reasonable(c1->rows, controller, {"J1", "J2", "J3", "J4", "J5"})) {
+        r.ours = *c;
+        r.ratio = *c / r.paper;
+      }
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
+  std::vector<ClaimResult> out;
+  // Claim 1: SFRBFNC beats SOFC on max and RMS error for every channel the paper reports.
+  std::set<std::pair<std::string, std::string>> channels;
+  for (const PaperValue& p : paper_results()) channels.insert({p.case_name, p.channel});
+  for (const auto& [case_name, channel] : channels) {
+    const CaseRun* run = find_run(runs, case_name);
+    const MetricsRow* s = run ? reported_metric(*run, "sofc", channel) : nullptr;
+    const MetricsRow* f = run ? reported_metric(*run, "sfrbfnc", channel) : nullptr;
+    for (int which = 0; which < 2; ++which) {
+      const char* metric = which == 0 ? "max" : "rms";
+      ClaimResult c;
+      c.id = case_name + "." + channel + "." + metric;
+      c.statement = std::string("SFRBFNC ") + metric + " error < SOFC " + metric + " error (" + case_name + " " +
+                    channel + ")";
+      if (s && f) {
+        const double vs = which == 0 ? s->max_abs_error : s->rms_error;
+        const double vf = which == 0 ? f->max_abs_error : f->rms_error;
+        c.evaluated = true;
+        c.holds = vf < vs;
+        c.numbers = "sfrbfnc " + num(vf) + " vs sofc " + num(vs) + " " + s->unit + " (cycles " +
+                    std::to_string(f->cycle) + " / " + std::to_string(s->cycle) + ")";
+      } else {
+        c.numbers = "missing in this run";
+      }
+      out.push_back(c);
+    }
+  }
+  // Claim 2: SFRBFNC needs fewer learning cycles than SOFC (Case 1).
+  {
+    ClaimResult c;
+    c.id = "case1.cycles";
+    c.statement = "SFRBFNC needs fewer learning cycles than SOFC to reach reasonable performance (Case 1)";
+    const CaseRun* run = find_run(runs, "case1");
+    const std::vector<std::string> ch = {"J1", "J2", "J3", "J4", "J5"};
+    const auto cs = run ? cycles_to_reasonable(run->rows, "sofc", ch) : std::nullopt;
+    const auto cf = run ? cycles_to_reasonable(run->rows, "sfrbfnc", ch) : std::nullopt;
+    if (cs && cf) {
+      c.evaluated = true;
+      c.holds = *cf < *cs;
+      c.numbers = "sfrbfnc " + std::to_string(*cf) + " of " + std::to_string(max_cycle(run->rows, "sfrbfnc")) +
+                  " vs sofc " + std::to_string(*cs) + " of " + std::to_string(max_cycle(run->rows, "sofc")) +
+                  " cycles (first cycle with every J1..J5 RMS within 10 % of its best)";
+    } else {
+      c.numbers = "needs a multi-cycle Case 1 run of both controllers";
+    }
+    out.push_back(c);
+  }
+  // Claim 3: SFRBFNC's control voltage varies less (control_tv) on the joints the paper plots.
+  const std::vector<std::pair<std::string, std::string>> tv_channels = {
+      {"case1", "J3"}, {"case2", "J1"}, {"case2", "J2"}, {"case3", "J4"}, {"case3", "J5"}};
+  for (const auto& [case_name, channel] : tv_channels) {
+    ClaimResult c;
+    c.id = case_name + "." + channel + ".control_tv";
+    c.statement = "SFRBFNC control_tv < SOFC control_tv (" + case_name + " " + channel + ")";
+    const CaseRun* run = find_run(runs, case_name);
+    const MetricsRow* s = run ? reported_metric(*run, "sofc", channel) : nullptr;
+    const MetricsRow* f = run ? reported_metric(*run, "sfrbfnc", channel) : nullptr;
+    if (s && f && s->control_tv && f->control_tv) {
+      c.evaluated = true;
+      c.holds = *f->control_tv < *s->control_tv;
+      c.numbers = "sfrbfnc " + num(*f->control_tv, "%.4f") + " V vs sofc " + num(*s->control_tv, "%.4f") + " V";
+    } else {
+      c.numbers = "missing in this run";
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
+  std::string s = "case,channel,unit,controller,metric,paper,ours,ratio\n";
+  for (const ComparisonRow& r : rows) {
+    s += r.case_name + "," + r.channel + "," + r.unit + "," + r.controller + "," + r.metric + "," +
+         num(r.paper, "%.4f") + "," + (r.ours ? num(*r.ours) : "") + "," + (r.ratio ? num(*r.ratio, "%.3f") : "") +
+         "\n";
+  }
+  return s;
+}
+
+std::string claims_csv(const std::vector<ClaimResult>& claims) {
+  std::string s = "claim,statement,result,numbers\n";
+  for (const ClaimResult& c : claims) {
+    s += c.id + ",\"" + c.statement + "\"," + (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated") +
+         ",\"" + c.numbers + "\"\n";
+  }
+  return s;
+}
+
+std::string comparison_markdown(const std::vector<CaseRun>& runs, const std::vector<ComparisonRow>& rows,
+                                const std::vector<ClaimResult>& claims) {
+  std::string s;
+  s += "### Paper vs this reproduction\n\n";
+  s += "Paper numbers: the paper's text and Table 3 (Case 1 after 5 SOFC / 2 SFRBFNC cycles; Cases 2-3 one "
+       "cycle from Case 1's learned state). Ours: the same cycle of our run. Ratio = ours / paper.\n\n";
+  s += "| case | channel | controller | metric | paper | ours | ratio |\n|---|---|---|---|---|---|---|\n";
+  for (const ComparisonRow& r : rows) {
+    s += "| " + r.case_name + " | " + r.channel + " (" + r.unit + ") | " + r.controller + " | " + r.metric + " | " +
+         num(r.paper, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") + " | " +
+         (r.ours ? num(*r.ours, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") : "-") + " | " +
+         (r.ratio ? num(*r.ratio, "%.2f") : "-") + " |\n";
+  }
+  if (const CaseRun* c1 = find_run(runs, "case1")) {
+    s += "\n### Learning cycles (Case 1)\n\n";
+    s += "\"Cycles to reasonable performance\" = the first cycle whose RMS error is within 10 % of the best RMS "
+         "of the whole run, on every channel J1..J5 at once (and on J3 alone, the joint of the paper's Fig. 6).\n\n";
+    s += "| controller | cycles run | cycles to reasonable (J1..J5) | (J3 only) | J3 RMS per cycle (deg) |\n"
+         "|---|---|---|---|---|\n";
+    std::set<std::string> seen;
+    for (const MetricsRow& r : c1->rows) {
+      if (!seen.insert(r.controller).second) continue;
+      const int n = max_cycle(c1->rows, r.controller);
+      const auto all = cycles_to_reasonable(c1->rows, r.controller, {"J1", "J2", "J3", "J4", "J5"});
+      const auto j3 = cycles_to_reasonable(c1->rows, r.controller, {"J3"});
+      std::string hist;
+      for (int c = 1; c <= n; ++c)
+        if (const MetricsRow* m = find_metric(c1->rows, r.controller, c, "J3"))
+          hist += (hist.empty() ? "" : ", ") + num(m->rms_error, "%.4f");
+      s += "| " + r.controller + " | " + std::to_string(n) + " | " + (all ? std::to_string(*all) : "-") + " | " +
+           (j3 ? std::to_string(*j3) : "-") + " | " + hist + " |\n";
+    }
+  }
+  s += "\n### The paper's claims in this model\n\n| claim | result | numbers |\n|---|---|---|\n";
+  for (const ClaimResult& c : claims) {
+    s += "| " + c.statement + " | " +
+         (c.evaluated ? (c.holds ? "holds" : "**does not hold**") : "not evaluated") + " | " + c.numbers + " |\n";
+  }
+  return s;
+}
+
+}  // namespace armbench::experiment

@@ -1,0 +1,28 @@
+#pragma once
+// One learning cycle of one controller on the simulated robot.
+//
+// Inputs : a plant (plant::RobotPlant), a controller (its learned state carried by the caller),
+//          the reference table, the cycle index.
+// Loop   : plant.reset(theta_r(0)) (at rest, backlash centred), controller.reset() (keeps what
+//          was learned); then for every control sample k = 0..K:
+//            theta_y(k) = plant.measured_positions()       (encoder-quantized, mm/deg)
+//            u(k)       = controller.update(k, theta_r(k), theta_y(k))
+//            plant.set_voltage(u(k)); plant.advance(1 / control_rate)   (zero-order hold)
+// Output : CycleRecord (reference, measured, command and its fuzzy/network parts; for workspace
+//          cases the tool point of the reference path and of the measured joints, mm).
+#include <string>
+
+#include "control/controller.hpp"
+#include "experiment/cycle_record.hpp"
+#include "experiment/reference.hpp"
+#include "plant/robot_plant.hpp"
+
+namespace armbench::experiment {
+
+CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
+                      const std::string& controller_name, int cycle);
+
+/// "bullet <btGetVersion()>" for the manifest.
+std::string bullet_runtime_version();
+
+}  // namespace armbench::experiment
