@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   CLI::App app{"armbench-rt: the SFRBFNC/SOFC controller core on a PCI-8136 at 200 Hz"};
   app.set_version_flag("--version", std::string("armbench-rt 0.1.0"));
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
-  std::string case_file, controller, learned, out = "rt_out";
+  std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
   bool self_test = false, fresh = false, quiet = false;
   app.add_option("-c,--config", config_file, "hardware configuration (wiring, counts, supervisor limits)")
@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   app.add_flag("--self-test", self_test, "check the card: read every encoder and input, write 0 V everywhere");
   app.add_option("case", case_file, "case YAML (the simulator's experiments/caseN.yaml)");
   app.add_option("--controller", controller, "flc, sofc, sfrbfnc, pid or hfnc (default: the case's first)");
-  app.add_option("--learned-state", learned, "learned state file to start from (default: the case's initial_state_from)");
+  app.add_option("--initial-state", initial_state,
+                 "directory with learned_<controller>.txt (default: the case's initial_state_from, as armbench run)");
   app.add_flag("--fresh", fresh, "ignore the case's initial_state_from: start from the initial rule table / network");
   app.add_option("-o,--out", out, "output directory (replaced atomically)")->capture_default_str();
   app.add_option("--duration", duration, "seconds to run: shorter cuts the reference, longer holds its end");
@@ -69,15 +70,15 @@ int main(int argc, char** argv) {
       std::cerr << "armbench-rt: error: a case file is required (or --self-test)\n";
       return kExitBadInput;
     }
-    if (!learned.empty() && fresh) {
-      std::cerr << "armbench-rt: error: --learned-state and --fresh exclude each other\n";
+    if (!initial_state.empty() && fresh) {
+      std::cerr << "armbench-rt: error: --initial-state and --fresh exclude each other\n";
       return kExitBadInput;
     }
     RtRunOptions opt;
     opt.hw = hw;
     opt.case_file = case_file;
     opt.controller = controller;
-    opt.learned_state = learned;
+    opt.initial_state = initial_state;
     opt.fresh = fresh;
     opt.out = out;
     if (app.count("--duration") > 0) opt.duration = duration;

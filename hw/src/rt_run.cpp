@@ -76,17 +76,23 @@ int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic
   control::ControllerConfig ccfg = run->config;
   ccfg.sample_period = cfg.sample_period();
   std::unique_ptr<control::Controller> controller = control::make_controller(ccfg);
+  // The learned state exactly as the simulator runner finds it (`armbench run`): --initial-state
+  // DIR, else the case's initial_state_from next to the output directory; --fresh skips it.
   std::string learned_from = "initial state";
-  if (!opt.learned_state.empty()) {
-    experiment::load_learned_state_file(*controller, opt.learned_state, "--learned-state", 0, "--learned-state");
-    learned_from = opt.learned_state.string();
+  std::optional<fs::path> state_dir;
+  if (!opt.initial_state.empty()) {
+    state_dir = opt.initial_state;
   } else if (!opt.fresh) {
-    if (auto dir = experiment::resolve_initial_state_dir(cfg, opt.out)) {
-      const fs::path file = experiment::learned_state_file(*dir, name);
-      experiment::load_learned_state_file(*controller, file, cfg.file.string(), cfg.initial_state_line,
-                                          "initial_state_from");
-      learned_from = file.string();
-    }
+    state_dir = experiment::resolve_initial_state_dir(cfg, opt.out);
+  }
+  if (state_dir) {
+    const fs::path file = experiment::learned_state_file(*state_dir, name);
+    if (!fs::exists(file))
+      throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),
+                        "no learned state for this controller (run the earlier case first, or pass --fresh)");
+    experiment::load_learned_state_file(*controller, file, cfg.file.string(), cfg.initial_state_line,
+                                        "initial_state_from");
+    learned_from = file.string();
   }
   controller->reset();
 

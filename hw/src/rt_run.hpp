@@ -2,8 +2,8 @@
 // One hardware run of a case: what armbench-rt does without --self-test.
 //
 // Inputs : RtRunOptions: the hardware config, the case YAML (the simulator's own file, read by
-//          armbench_case), the controller name, the learned state (a file, the case's
-//          initial_state_from, or none), the output directory, an optional duration (shorter:
+//          armbench_case), the controller name, the learned state (a directory as
+//          `armbench run --initial-state`, the case's initial_state_from, or none with --fresh), the output directory, an optional duration (shorter:
 //          the reference is cut; longer: its last sample is held) and rate override.
 // Order  : everything that can fail on bad input (config, case, reference, controller, learned
 //          state, buffers) is done BEFORE the card is opened; then open, start-pose check (the
@@ -27,7 +27,8 @@ struct RtRunOptions {
   HwConfig hw;
   std::filesystem::path case_file;
   std::string controller;          ///< empty: the case's first controller
-  std::filesystem::path learned_state;  ///< empty: the case's initial_state_from (resolved next to `out`)
+  std::filesystem::path initial_state;  ///< directory with learned_<controller>.txt; empty: the
+                                        ///< case's initial_state_from (resolved as `armbench run` does)
   bool fresh = false;              ///< ignore initial_state_from: start from the initial state
   std::filesystem::path out = "rt_out";
   std::optional<double> duration;  ///< s

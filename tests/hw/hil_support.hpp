@@ -1,0 +1,76 @@
+#pragma once
+// Helpers of the hardware-in-the-loop tests: run armbench-rt (and armbench) as processes against
+// the virtual card, write the virtual card's config, read its D/A write log.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace armbench::hw::testing {
+
+namespace fs = std::filesystem;
+
+struct LogEntry {
+  double t = 0;
+  std::string event;
+  int channel = -1;
+  double requested = 0, applied = 0;
+};
+
+inline std::vector<LogEntry> read_card_log(const fs::path& file) {
+  std::vector<LogEntry> out;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    LogEntry e;
+    std::string field;
+    std::getline(s, field, ',');
+    e.t = std::stod(field);
+    std::getline(s, e.event, ',');
+    std::getline(s, field, ',');
+    e.channel = std::stoi(field);
+    std::getline(s, field, ',');
+    e.requested = std::stod(field);
+    std::getline(s, field, ',');
+    e.applied = std::stod(field);
+    out.push_back(e);
+  }
+  return out;
+}
+
+inline std::size_t count_writes(const std::vector<LogEntry>& log) {
+  std::size_t n = 0;
+  for (const LogEntry& e : log) n += e.event == "write";
+  return n;
+}
+
+/// Runs `command` through the shell with `env` prepended; returns the exit status (or -1).
+inline int run_command(const std::string& env, const std::string& command, const fs::path& output) {
+  const std::string full = env + " " + command + " > '" + output.string() + "' 2>&1";
+  const int status = std::system(full.c_str());
+  if (status == -1 || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+inline std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh scratch directory for one test.
+inline fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(ARMBENCH_TEST_SCRATCH) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace armbench::hw::testing

@@ -1,0 +1,284 @@
+// armbench-rt against the virtual card, one process per test: every supervisor trip injected
+// through the card ends with 0 V on every D/A channel in the cycle the trip is seen, and the
+// documented exit code; bad input gives a clear error and no voltage at all; --self-test.
+//
+// "Within one period" is checked by cycle, not by wall clock: after the card first shows the
+// fault (the log's fault:<kind> line is written by the I/O call that first sees it), the very next
+// D/A writes are the six 0 V writes, with no controller write in between. The measured latencies
+// are printed (and reported in hw/README.md), never asserted against a time bound.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "../../hw/src/exit_codes.hpp"
+#include "hil_support.hpp"
+
+namespace armbench::hw::testing {
+namespace {
+
+// Case 2's start pose (shared design: IK of (300, -240, 300) mm), where the virtual robot rests.
+const char* kCase2Start = "[-430.0, 60.83, 57.84, -1.55, -56.28, 0.0]";
+
+struct RtRun {
+  fs::path dir;
+  int code = -1;
+  std::string output;
+  std::vector<LogEntry> log;
+};
+
+RtRun run_rt(const std::string& name, const std::string& card_extra, const std::string& args,
+             const std::string& hw_config = ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml") {
+  RtRun r;
+  r.dir = scratch(name);
+  {
+    std::ofstream card(r.dir / "card.yaml");
+    card << "urdf: " ARMBENCH_SOURCE_DIR "/models/rvm1_slide.urdf\n"
+         << "actuators: " ARMBENCH_SOURCE_DIR "/models/rvm1_slide.actuators.yaml\n"
+         << "initial_position: " << kCase2Start << "\n"
+         << "write_log: writes.csv\n"
+         << card_extra;
+  }
+  const std::string env = "ARMBENCH_VPCI8136_CONFIG='" + (r.dir / "card.yaml").string() + "'";
+  r.code = run_command(env, std::string("'") + ARMBENCH_RT_EXE + "' --config '" + hw_config + "' " + args,
+                       r.dir / "output.txt");
+  r.output = slurp(r.dir / "output.txt");
+  if (fs::exists(r.dir / "writes.csv")) r.log = read_card_log(r.dir / "writes.csv");
+  return r;
+}
+
+std::string case2_args(const fs::path& out, double duration) {
+  return "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller pid --fresh --quiet --duration " +
+         std::to_string(duration) + " --out '" + out.string() + "'";
+}
+
+// The index of the first of six consecutive 0 V writes covering channels 0..5, searching from `from`.
+std::size_t zero_block(const std::vector<LogEntry>& log, std::size_t from) {
+  for (std::size_t i = from; i + 6 <= log.size(); ++i) {
+    bool all = true;
+    for (int c = 0; c < 6; ++c) {
+      const LogEntry& e = log[i + c];
+      all = all && e.event == "write" && e.channel == c && e.requested == 0.0;
+    }
+    if (all) return i;
+  }
+  return log.size();
+}
+
+// Checks the safe stop: the writes that follow the first sight of the fault (or, for faults the
+// supervisor sees only through their effect, the last controller write) are 0 V on every channel,
+// and nothing but 0 V is written afterwards.
+void expect_safe_stop(const RtRun& r, const std::string& fault_event, bool immediate) {
+  ASSERT_FALSE(r.log.empty()) << r.output;
+  std::size_t seen = r.log.size();
+  for (std::size_t i = 0; i < r.log.size(); ++i)
+    if (r.log[i].event == fault_event) {
+      seen = i;
+      break;
+    }
+  ASSERT_LT(seen, r.log.size()) << "the fault never became active:\n" << r.output;
+  std::size_t first_write_after = seen + 1;
+  while (first_write_after < r.log.size() && r.log[first_write_after].event != "write") ++first_write_after;
+  const std::size_t block = zero_block(r.log, immediate ? first_write_after : seen);
+  ASSERT_LT(block, r.log.size()) << "no 0 V on every channel after the fault:\n" << r.output;
+  if (immediate) EXPECT_EQ(block, first_write_after) << "a controller write came between the fault and 0 V";
+  for (std::size_t i = block; i < r.log.size(); ++i)
+    if (r.log[i].event == "write") EXPECT_EQ(r.log[i].requested, 0.0) << "non-zero write after the stop";
+  // The last controller write before the zero block, for the latency report.
+  double last_command_t = r.log[seen].t;
+  for (std::size_t i = block; i-- > 0;)
+    if (r.log[i].event == "write" && r.log[i].requested != 0.0) {
+      last_command_t = r.log[i].t;
+      break;
+    }
+  std::printf("[ latency ] %s: fault seen at %.6f s, 0 V on all channels at %.6f s (%.3f ms after the sight, "
+              "%.3f ms after the last command)\n",
+              fault_event.c_str(), r.log[seen].t, r.log[block + 5].t, (r.log[block + 5].t - r.log[seen].t) * 1e3,
+              (r.log[block + 5].t - last_command_t) * 1e3);
+}
+
+TEST(RtTrips, LimitSwitch) {
+  const RtRun r = run_rt("limit", "faults: [{kind: limit_switch, t: 0.4, axis: 1, side: plus}]\n",
+                         case2_args(scratch("limit_out") / "out", 1.5));
+  EXPECT_EQ(r.code, kExitLimitSwitch) << r.output;
+  EXPECT_NE(r.output.find("end-limit switch"), std::string::npos) << r.output;
+  expect_safe_stop(r, "fault:limit_switch", true);
+}
+
+TEST(RtTrips, AlarmInput) {
+  const RtRun r = run_rt("alarm", "faults: [{kind: alarm, t: 0.4}]\n", case2_args(scratch("alarm_out") / "out", 1.5));
+  EXPECT_EQ(r.code, kExitAlarm) << r.output;
+  expect_safe_stop(r, "fault:alarm", true);
+}
+
+TEST(RtTrips, EncoderJump) {
+  // 20000 counts on J2 is about 40 degrees in one read (480 counts per degree).
+  const RtRun r = run_rt("jump", "faults: [{kind: encoder_jump, t: 0.4, axis: 1, counts: 20000}]\n",
+                         case2_args(scratch("jump_out") / "out", 1.5));
+  EXPECT_EQ(r.code, kExitEncoderJump) << r.output;
+  expect_safe_stop(r, "fault:encoder_jump", true);
+}
+
+TEST(RtTrips, StuckOutputCausesTrackingErrorTrip) {
+  // J6's amplifier input stuck at +8 V: the wrist roll runs away until the tracking error trips.
+  const RtRun r = run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n",
+                         case2_args(scratch("stuck_out") / "out", 3.0));
+  EXPECT_EQ(r.code, kExitTrackingError) << r.output;
+  EXPECT_NE(r.output.find("axis J6"), std::string::npos) << r.output;
+  expect_safe_stop(r, "fault:stuck_output", false);
+}
+
+TEST(RtTrips, OverrunWatchdog) {
+  // Every cycle's digital-input read takes 12 ms from t = 0.4 s: each cycle misses its deadline.
+  const fs::path out = scratch("overrun_out") / "out";
+  const RtRun r = run_rt("overrun", "faults: [{kind: delay, t: 0.4, seconds: 0.012}]\n", case2_args(out, 2.0));
+  EXPECT_EQ(r.code, kExitOverrun) << r.output;
+  expect_safe_stop(r, "fault:delay", false);
+  const std::string run = slurp(out / "run.txt");
+  EXPECT_NE(run.find("overrun watchdog"), std::string::npos) << run;
+}
+
+TEST(RtTrips, SoftLimit) {
+  // A config whose J1 soft limit sits 5 mm past the start: Case 2 drives J1 from -430 to +200 mm.
+  const fs::path dir = scratch("soft_cfg");
+  std::string cfg = slurp(ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml");
+  const std::string from = "soft_lower: -495, soft_upper: 495";
+  ASSERT_NE(cfg.find(from), std::string::npos);
+  cfg.replace(cfg.find(from), from.size(), "soft_lower: -495, soft_upper: -425");
+  const std::string models = "actuators: ../../models/";
+  cfg.replace(cfg.find(models), models.size(), "actuators: " ARMBENCH_SOURCE_DIR "/models/");
+  std::ofstream(dir / "rt.yaml") << cfg;
+  const RtRun r = run_rt("soft", "", case2_args(scratch("soft_out") / "out", 2.5), (dir / "rt.yaml").string());
+  EXPECT_EQ(r.code, kExitSoftLimit) << r.output;
+  EXPECT_NE(r.output.find("soft joint limit (axis J1"), std::string::npos) << r.output;
+  ASSERT_FALSE(r.log.empty());
+  const std::size_t block = zero_block(r.log, 0);
+  ASSERT_LT(block, r.log.size());
+  for (std::size_t i = block; i < r.log.size(); ++i)
+    if (r.log[i].event == "write") EXPECT_EQ(r.log[i].requested, 0.0);
+}
+
+TEST(RtTrips, SigtermStopsSafely) {
+  const fs::path dir = scratch("sigterm");
+  {
+    std::ofstream card(dir / "card.yaml");
+    card << "urdf: " ARMBENCH_SOURCE_DIR "/models/rvm1_slide.urdf\nactuators: " ARMBENCH_SOURCE_DIR
+            "/models/rvm1_slide.actuators.yaml\ninitial_position: "
+         << kCase2Start << "\nwrite_log: writes.csv\n";
+  }
+  const std::string cmd = "ARMBENCH_VPCI8136_CONFIG='" + (dir / "card.yaml").string() + "' exec '" ARMBENCH_RT_EXE
+                          "' --config '" ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml' " +
+                          case2_args(dir / "out", 5.0) + " > '" + (dir / "output.txt").string() + "' 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // About 1.5 s into the 5 s run: the loop is running (asserted below through the write count).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string output = slurp(dir / "output.txt");
+  EXPECT_EQ(WEXITSTATUS(status), kExitSignal) << output;
+  EXPECT_NE(output.find("stop signal"), std::string::npos) << output;
+  const std::vector<LogEntry> log = read_card_log(dir / "writes.csv");
+  const std::size_t block = zero_block(log, 0);
+  ASSERT_LT(block, log.size()) << output;
+  EXPECT_GT(count_writes(log), 6u * 10u) << "the loop should have run a while";
+  for (std::size_t i = block; i < log.size(); ++i)
+    if (log[i].event == "write") EXPECT_EQ(log[i].requested, 0.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "timing.csv")) << "outputs are written after a safe stop too";
+}
+
+// ---- bad input: a clear error, the documented code, and not a single voltage written ----
+
+TEST(RtBadInput, NoCardPresent) {
+  const RtRun r = run_rt("nocard", "cards: 0\n", case2_args(scratch("nocard_out") / "out", 1.0));
+  EXPECT_EQ(r.code, kExitNoCard) << r.output;
+  EXPECT_NE(r.output.find("no PCI-8136 card found"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+  EXPECT_FALSE(fs::exists(scratch("nocard_out") / "out")) << "no half-written output directory";
+}
+
+TEST(RtBadInput, InitialisationErrorCodes) {
+  RtRun r = run_rt("initerr", "initial_error: 8\n", case2_args(scratch("initerr_out") / "out", 1.0));
+  EXPECT_EQ(r.code, kExitCardInit) << r.output;
+  EXPECT_NE(r.output.find("ERR_PCIBiosNotExist (8)"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+  r = run_rt("aerr", "a_initial_error: 24\n", case2_args(scratch("aerr_out") / "out", 1.0));
+  EXPECT_EQ(r.code, kExitCardInit) << r.output;
+  EXPECT_NE(r.output.find("_8136_A_Initial failed: ERR_DeviceIoFail (24)"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+  r = run_rt("perr", "p_initial_error: 1\n", "--self-test");
+  EXPECT_EQ(r.code, kExitCardInit) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+}
+
+TEST(RtBadInput, MoreAxesThanTheCardHas) {
+  const fs::path dir = scratch("axes7_cfg");
+  std::string cfg = slurp(ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml");
+  const std::string models = "actuators: ../../models/";
+  cfg.replace(cfg.find(models), models.size(), "actuators: " ARMBENCH_SOURCE_DIR "/models/");
+  cfg += "  - {name: J7, encoder: 6, dac: 6, counts_per_unit: 100, soft_lower: -1, soft_upper: 1, "
+         "max_tracking_error: 1, max_speed: 1}\n";
+  std::ofstream(dir / "rt.yaml") << cfg;
+  const RtRun r = run_rt("axes7", "", case2_args(scratch("axes7_out") / "out", 1.0), (dir / "rt.yaml").string());
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("7 axes, the PCI-8136 has 6 D/A channels"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+}
+
+TEST(RtBadInput, RobotNotAtTheStartPose) {
+  const RtRun r = run_rt("startpose", "", "'" ARMBENCH_SOURCE_DIR "/experiments/case3.yaml' --controller pid --fresh --out '" +
+                                              (scratch("startpose_out") / "out").string() + "'");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("move the robot to the start pose"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+}
+
+TEST(RtBadInput, BadFilesAndArguments) {
+  const fs::path dir = scratch("badfiles");
+  std::ofstream(dir / "bad.yaml") << "card: 0\naxes: []\nbogus: 1\n";
+  RtRun r = run_rt("badcfg", "", case2_args(dir / "out", 1.0), (dir / "bad.yaml").string());
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+  r = run_rt("badcase", "", "'" + (dir / "missing_case.yaml").string() + "' --out '" + (dir / "o").string() + "'");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("missing_case.yaml"), std::string::npos) << r.output;
+  r = run_rt("badctl", "", "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller nosuch --fresh --out '" +
+                               (dir / "o").string() + "'");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("nosuch"), std::string::npos) << r.output;
+  r = run_rt("nostate", "", "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller sofc --out '" +
+                                (dir / "o").string() + "'");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("learned_sofc.txt"), std::string::npos) << r.output;
+  EXPECT_EQ(count_writes(r.log), 0u);
+}
+
+TEST(RtSelfTest, ReadsEveryEncoderAndWritesZeroEverywhere) {
+  const RtRun r = run_rt("selftest", "", "--self-test");
+  EXPECT_EQ(r.code, kExitOk) << r.output;
+  EXPECT_NE(r.output.find("self-test: PASS"), std::string::npos) << r.output;
+  for (const char* j : {"J1 ", "J2 ", "J3 ", "J4 ", "J5 ", "J6 "}) EXPECT_NE(r.output.find(j), std::string::npos);
+  ASSERT_GE(count_writes(r.log), 6u);
+  for (const LogEntry& e : r.log)
+    if (e.event == "write") EXPECT_EQ(e.requested, 0.0);
+  EXPECT_LT(zero_block(r.log, 0), r.log.size());
+}
+
+TEST(RtSelfTest, FailsWhenTheAlarmIsActive) {
+  const RtRun r = run_rt("selftest_alarm", "faults: [{kind: alarm, t: 0}]\n", "--self-test");
+  EXPECT_EQ(r.code, kExitSelfTestFailed) << r.output;
+  EXPECT_NE(r.output.find("alarm input is active"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace armbench::hw::testing
