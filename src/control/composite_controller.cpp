@@ -13,9 +13,15 @@
 namespace armbench::control {
 namespace {
 
-/// A per-joint vector of size `count`, broadcasting a single value.
+/// A per-joint vector of size `count`, broadcasting a single value (or, for the RBFN's
+/// (reference, error) input pairs, a pair repeated over the joints).
 std::vector<double> per_joint(const std::vector<double>& v, std::size_t count) {
   if (v.size() == 1) return std::vector<double>(count, v[0]);
+  if (v.size() == 2 && count % 2 == 0) {
+    std::vector<double> out(count);
+    for (std::size_t i = 0; i < count; ++i) out[i] = v[i % 2];
+    return out;
+  }
   return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(count));
 }
 

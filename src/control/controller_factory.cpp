@@ -87,8 +87,15 @@ void validate(const ControllerConfig& cfg) {
     non_negative("rbfn.initial_centre_spread", r.initial_centre_spread);
     positive("rbfn.initial_width", r.initial_width);
     finite("rbfn.initial_weight", r.initial_weight);
-    per_joint("rbfn.input_scale", r.input_scale, 2 * P, finite);
-    per_joint("rbfn.input_offset", r.input_offset, 2 * P, finite);
+    // Size 1 (all inputs), 2 (the (reference, error) pair of every joint) or 2 * paper_joints.
+    for (const auto* v : {&r.input_scale, &r.input_offset}) {
+      const std::string field = v == &r.input_scale ? "rbfn.input_scale" : "rbfn.input_offset";
+      if (v->size() == 2) {
+        for (std::size_t i = 0; i < 2; ++i) finite(field + "[" + std::to_string(i) + "]", (*v)[i]);
+      } else {
+        per_joint(field, *v, 2 * P, finite);
+      }
+    }
     positive("rbfn.output_bound", r.output_bound);
     positive("rbfn.mu_initial", r.mu_initial);
     if (!(std::isfinite(r.eta) && r.eta > 1.0)) fail("rbfn.eta", "must be > 1", r.eta);

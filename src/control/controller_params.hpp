@@ -67,8 +67,8 @@ struct RbfnParams {
   double initial_centre_spread = 0.0; ///< optional deterministic spread +-spread around initial_centre (paper: 0)
   double initial_width = 20.0;        ///< sigma_i initial value (paper: 20)
   double initial_weight = 0.2;        ///< w_ij initial value (paper: 0.2)
-  std::vector<double> input_scale = {1.0};   ///< size 2*paper_joints or 1 (identity default)
-  std::vector<double> input_offset = {0.0};  ///< size 2*paper_joints or 1
+  std::vector<double> input_scale = {1.0};   ///< size 2*paper_joints, 2 (per (theta_r, e) pair) or 1
+  std::vector<double> input_offset = {0.0};  ///< same sizes; identity mapping by default
   double output_bound = 2.0;          ///< V; |u_R| < output_bound (estimate: 20 % of the +-10 V range)
   double mu_initial = 0.01;           ///< mu_0 (paper: 0.01)
   double eta = 10.0;                  ///< mu multiplied / divided by eta (paper: 10)

@@ -158,6 +158,12 @@ LmOutcome CouplingNetwork::train(std::span<const double> e) noexcept {
   return lm_online_step(*this, e, mu_, s, std::span<double>(u_c, n_));
 }
 
+void CouplingNetwork::set_parameters(std::span<const double> theta) {
+  if (theta.size() != num_parameters())
+    throw std::invalid_argument("hfnc: set_parameters needs " + std::to_string(num_parameters()) + " values");
+  for (std::size_t k = 0; k < theta.size(); ++k) theta_[static_cast<Eigen::Index>(k)] = theta[k];
+}
+
 Eigen::MatrixXd CouplingNetwork::output_jacobian(std::span<const double> x) {
   evaluate(x);
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), theta_.size());
@@ -189,7 +195,7 @@ void CouplingNetwork::load(std::istream& in) {
   if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: coupling_mu must be positive");
   Eigen::VectorXd theta(theta_.size());
   read_section(in, "coupling_theta", std::span<double>(theta.data(), num_parameters()));
-  theta_ = theta;
+  set_parameters(std::span<const double>(theta.data(), num_parameters()));
   mu_ = mu[0];
 }
 

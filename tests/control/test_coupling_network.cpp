@@ -1,0 +1,61 @@
+// HFNC coupling network: analytic Jacobian vs central differences; structured Gram == G G^T;
+// the LM-trained network fits a fixed sample.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "control/coupling_network.hpp"
+
+using namespace armbench::control;
+
+TEST(CouplingNetwork, AnalyticJacobianMatchesCentralDifferencesAndGramIsGGt) {
+  HfncParams p;
+  p.initial_weight_scale = 0.8;
+  CouplingNetwork net(10, 5, p);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  std::vector<double> theta(net.num_parameters());
+  for (auto& v : theta) v = d(rng);
+  net.set_parameters(theta);
+  std::vector<double> x(10);
+  for (auto& v : x) v = d(rng);
+  const Eigen::MatrixXd G = net.output_jacobian(x);
+  SmallMatrix A(5, 5);
+  net.gram(1.0, A);
+  const Eigen::MatrixXd GGt = G * G.transpose();
+  EXPECT_LT((Eigen::MatrixXd(A) - GGt).norm(), 1e-12 * GGt.norm());
+
+  const double h = 1e-6;
+  double worst = 0;
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    std::vector<double> tp = theta, tm = theta;
+    tp[k] += h;
+    tm[k] -= h;
+    net.set_parameters(tp);
+    const auto up = net.evaluate(x);
+    const std::vector<double> uplus(up.begin(), up.end());
+    net.set_parameters(tm);
+    const auto um = net.evaluate(x);
+    for (std::size_t j = 0; j < 5; ++j) {
+      const double fd = (uplus[j] - um[j]) / (2 * h);
+      const double an = G(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
+      worst = std::max(worst, std::abs(fd - an) / std::max(std::abs(an), 1e-3));
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(CouplingNetwork, LmFitsAFixedSample) {
+  CouplingNetwork net(4, 2, HfncParams{});
+  const std::vector<double> x = {0.2, -0.4, 0.1, 0.3};
+  const std::vector<double> target = {0.5, -0.3};
+  double cost = 0;
+  for (int n = 0; n < 40; ++n) {
+    const auto u = net.evaluate(x);
+    const std::vector<double> e = {target[0] - u[0], target[1] - u[1]};
+    cost = 0.5 * (e[0] * e[0] + e[1] * e[1]);
+    net.train(e);
+  }
+  EXPECT_LT(cost, 1e-10);
+}

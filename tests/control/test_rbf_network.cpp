@@ -1,0 +1,139 @@
+// RBFN (eq. 3) with bounded output: analytic Jacobian vs central differences, the structured
+// LM step vs the textbook form on the network's own Jacobian, and widths kept positive.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "control/lm_step.hpp"
+#include "control/rbf_network.hpp"
+
+using namespace armbench::control;
+
+namespace {
+
+RbfnParams spread_params() {
+  RbfnParams p;
+  p.hidden = 40;
+  p.initial_centre = 0.5;
+  p.initial_centre_spread = 1.0;
+  p.initial_width = 1.2;
+  p.initial_weight = 0.2;
+  p.output_bound = 2.0;
+  return p;
+}
+
+std::vector<double> random_input(std::mt19937_64& rng, std::size_t m) {
+  std::uniform_real_distribution<double> d(-0.5, 1.5);
+  std::vector<double> x(m);
+  for (auto& v : x) v = d(rng);
+  return x;
+}
+
+}  // namespace
+
+TEST(RbfNetwork, HasThePapersParameterCount) {
+  RbfNetwork net(10, 5, RbfnParams{});
+  EXPECT_EQ(net.num_parameters(), 640u);  // 40*5 weights + 40*10 centres + 40 widths
+}
+
+TEST(RbfNetwork, AnalyticJacobianMatchesCentralDifferences) {
+  RbfNetwork net(10, 5, spread_params());
+  std::mt19937_64 rng(7);
+  // Make the weights diverse so every block of the Jacobian is exercised.
+  std::vector<double> theta(net.parameters().begin(), net.parameters().end());
+  std::uniform_real_distribution<double> w(-1.0, 1.0);
+  for (std::size_t k = 0; k < 200; ++k) theta[k] = w(rng);
+  net.set_parameters(theta);
+  const auto x = random_input(rng, 10);
+  const Eigen::MatrixXd G = net.output_jacobian(x);
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    std::vector<double> tp = theta, tm = theta;
+    tp[k] += h;
+    tm[k] -= h;
+    net.set_parameters(tp);
+    const auto up = net.evaluate(x);
+    std::vector<double> uplus(up.begin(), up.end());
+    net.set_parameters(tm);
+    const auto um = net.evaluate(x);
+    for (std::size_t j = 0; j < 5; ++j) {
+      const double fd = (uplus[j] - um[j]) / (2 * h);
+      const double an = G(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
+      const double scale = std::max(std::abs(an), 1e-3);
+      worst = std::max(worst, std::abs(fd - an) / scale);
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+  net.set_parameters(theta);
+}
+
+TEST(RbfNetwork, StructuredGramAndStepEqualTheTextbookStepOnTheDenseJacobian) {
+  RbfNetwork net(10, 5, spread_params());
+  std::mt19937_64 rng(11);
+  const auto x = random_input(rng, 10);
+  const Eigen::MatrixXd G = net.output_jacobian(x);  // also evaluates at x
+  SmallMatrix A(5, 5);
+  net.gram(1.0, A);
+  const Eigen::MatrixXd GGt = G * G.transpose();
+  EXPECT_LT((Eigen::MatrixXd(A) - GGt).norm(), 1e-12 * GGt.norm());
+
+  // One step: candidate - theta must equal textbook (G^T G + mu I)^-1 G^T e (with J = -G, v = e).
+  const Eigen::VectorXd e = Eigen::VectorXd::Random(5);
+  const double mu = 0.03;
+  SmallMatrix S = A;
+  S.diagonal().array() += mu;
+  const SmallVector y = S.llt().solve(SmallVector(e));
+  const Eigen::VectorXd before = Eigen::Map<const Eigen::VectorXd>(net.parameters().data(), 640);
+  ASSERT_TRUE(net.propose(1.0, y));
+  net.accept_candidate();
+  const Eigen::VectorXd step = Eigen::Map<const Eigen::VectorXd>(net.parameters().data(), 640) - before;
+  const Eigen::VectorXd textbook = lm_step_textbook(-G, e, mu);
+  EXPECT_LT((step - textbook).norm(), 1e-9 * textbook.norm());
+}
+
+TEST(RbfNetwork, PaperInitialisationWithRawInputsHasVanishingGaussians) {
+  // What the README reports: centres 25 / widths 20 against references of hundreds of mm/deg.
+  RbfNetwork net(10, 5, RbfnParams{});
+  const std::vector<double> x = {-430, 0, 60.8, 0, 57.8, 0, -1.55, 0, -56.3, 0};  // Case 2 start
+  const auto u = net.evaluate(x);
+  for (double v : u) EXPECT_LT(std::abs(v), 1e-12);
+  const Eigen::MatrixXd G = net.output_jacobian(x);
+  EXPECT_LT(G.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(RbfNetwork, WidthsStayAtLeastMinWidth) {
+  RbfnParams p = spread_params();
+  p.min_width = 0.05;
+  RbfNetwork net(2, 1, p);
+  std::vector<double> theta(net.parameters().begin(), net.parameters().end());
+  for (std::size_t i = 0; i < p.hidden; ++i) theta[theta.size() - 1 - i] = -3.0;
+  net.set_parameters(theta);
+  for (std::size_t i = 0; i < p.hidden; ++i) EXPECT_EQ(net.parameters()[theta.size() - 1 - i], 0.05);
+  // Large steepest-descent steps that would push widths negative are projected.
+  const std::vector<double> x = {0.3, 0.7};
+  const std::vector<double> e = {-50.0};
+  for (int n = 0; n < 50; ++n) {
+    net.evaluate(x);
+    net.train_steepest_descent(e, 10.0);
+  }
+  for (std::size_t i = 0; i < p.hidden; ++i) EXPECT_GE(net.parameters()[theta.size() - 1 - i], 0.05);
+}
+
+TEST(RbfNetwork, OutputStaysWithinTheBound) {
+  RbfnParams p = spread_params();
+  p.output_bound = 1.5;
+  RbfNetwork net(2, 2, p);
+  const std::vector<double> x = {0.5, 0.5};
+  const std::vector<double> e = {100.0, -100.0};
+  for (int n = 0; n < 200; ++n) {
+    net.evaluate(x);
+    net.train_lm(e);
+  }
+  const auto u = net.evaluate(x);
+  EXPECT_LE(std::abs(u[0]), 1.5);
+  EXPECT_LE(std::abs(u[1]), 1.5);
+  EXPECT_GT(u[0], 1.4);  // pushed toward the bound, never beyond it
+  EXPECT_LT(u[1], -1.4);
+}
