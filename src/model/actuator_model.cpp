@@ -6,9 +6,13 @@
 namespace armbench::model {
 namespace {
 
-FrictionSpec read_friction(const YamlNode& n) {
-  n.only_keys({"coulomb", "breakaway", "stribeck_velocity", "viscous"});
+FrictionSpec read_friction(const YamlNode& n, bool joint_side) {
+  if (joint_side)
+    n.only_keys({"coulomb", "breakaway", "stribeck_velocity", "viscous", "smoothing_velocity"});
+  else
+    n.only_keys({"coulomb", "breakaway", "stribeck_velocity", "viscous"});
   FrictionSpec f;
+  if (joint_side) f.smoothing_velocity = n.positive("smoothing_velocity");
   f.coulomb = n.non_negative("coulomb");
   f.breakaway = n.non_negative("breakaway");
   f.stribeck_velocity = n.positive("stribeck_velocity");
@@ -53,8 +57,8 @@ ActuatorSpec read_actuator(const YamlNode& n, JointKind kind) {
 
   const YamlNode fr = n.at("friction");
   fr.only_keys({"motor", "joint"});
-  a.motor_friction = read_friction(fr.at("motor"));
-  a.joint_friction = read_friction(fr.at("joint"));
+  a.motor_friction = read_friction(fr.at("motor"), false);
+  a.joint_friction = read_friction(fr.at("joint"), true);
 
   const YamlNode enc = n.at("encoder");
   enc.only_keys({"ppr", "quadrature"});

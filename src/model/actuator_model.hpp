@@ -20,11 +20,15 @@ namespace armbench::model {
 
 /// Coulomb + Stribeck + viscous friction: F(v) = sign(v) (Fc + (Fs - Fc) exp(-(v/vs)^2)) + b v.
 /// `breakaway` (Fs) is the static friction a force must exceed to start motion (>= coulomb).
+/// Motor side: exact stick-slip (sign() with sticking). Joint side: sign(v) is smoothed to
+/// tanh(v / smoothing_velocity), a scale chosen per joint so the explicit law is stable at the
+/// physics step (models/README.md), unless PlantOptions::exact_joint_stiction.
 struct FrictionSpec {
   double coulomb = 0.0;            ///< N m (motor side, revolute joints) or N (slide joint side)
   double breakaway = 0.0;          ///< static friction, >= coulomb
   double stribeck_velocity = 1.0;  ///< rad/s or m/s, > 0
   double viscous = 0.0;            ///< N m s/rad or N s/m
+  double smoothing_velocity = 0.0; ///< joint side only: tanh scale, rad/s or m/s (> 0)
 };
 
 struct ActuatorSpec {

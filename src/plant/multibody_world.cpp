@@ -172,6 +172,8 @@ MultibodyWorld::MultibodyWorld(const model::RobotModel& model, const MultibodyOp
   body_->setHasSelfCollision(options_.self_collision);
   world_->addMultiBody(body_);
   world_->getSolverInfo().m_numIterations = options_.solver_iterations;
+  world_->getSolverInfo().m_leastSquaresResidualThreshold = options_.solver_residual;
+  if (options_.warm_start_articulated) world_->getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
   world_->setGravity(btVector3(0, 0, options_.gravity ? -9.81 : 0.0));
 
   for (std::size_t a = 0; a < kNumJoints; ++a) {

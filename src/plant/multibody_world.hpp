@@ -36,6 +36,8 @@ struct MultibodyOptions {
   bool joint_limits = true;
   bool joint_friction = false;  ///< create the friction motors (bounds set by set_friction_limit)
   int solver_iterations = 10;   ///< Bullet's constraint solver iterations (its default)
+  double solver_residual = 0.0; ///< early exit of the solver iterations (Bullet's least-squares residual threshold)
+  bool warm_start_articulated = false;  ///< warm-start multibody constraints from the previous step
   bool colliders = true;        ///< collision shapes; needed for limits and friction (island bookkeeping)
   std::array<bool, kNumJoints> locked{};  ///< a locked joint becomes a fixed joint at its lock position
   std::array<double, kNumJoints> lock_position{};  ///< SI, used for locked joints

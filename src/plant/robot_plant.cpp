@@ -21,10 +21,10 @@ MultibodyOptions world_options(const PlantOptions& o) {
   m.gravity = o.gravity;
   m.self_collision = o.self_collision;
   m.joint_limits = true;
-  m.joint_friction = o.friction;
+  m.joint_friction = o.friction && o.exact_joint_stiction;
   // Bullet's default 10 iterations leave the friction motors a velocity residual that creeps a
   // stuck joint by up to 2e-5 rad in 0.5 s; 100 bring it below 1e-11 (measured, models/README.md).
-  m.solver_iterations = 100;
+  if (m.joint_friction) m.solver_iterations = 100;
   return m;
 }
 
@@ -95,8 +95,10 @@ void RobotPlant::step() {
     if (options_.friction) {
       const auto& f = actuators_[i].joint_friction;
       tau -= f.viscous * qd;
-      // Coulomb + Stribeck through the velocity-motor constraint (sticks below break-away).
-      world_->set_friction_limit(i, friction_magnitude(f, qd), dt);
+      if (options_.exact_joint_stiction)  // Coulomb + Stribeck as a constraint: sticks below break-away
+        world_->set_friction_limit(i, friction_magnitude(f, qd), dt);
+      else  // smooth Coulomb + Stribeck, explicit
+        tau -= std::tanh(qd / f.smoothing_velocity) * friction_magnitude(f, qd);
     }
     world_->add_joint_torque(i, tau);
   }

@@ -34,10 +34,12 @@ TEST(RobotPlant, FiftyVoltsGivesTheTenVoltClamp) {
 constexpr double kCreep = 1e-9;
 
 TEST(RobotPlant, JointTorqueBelowBreakAwayDoesNotMoveTheJoint) {
-  // Drives removed, gravity off: only the joint-side friction resists an external torque.
+  // Drives removed, gravity off: only the joint-side friction resists an external torque. With
+  // the exact (constraint) stiction a joint does not creep at all.
   PlantOptions o;
   o.actuators = false;
   o.gravity = false;
+  o.exact_joint_stiction = true;
   for (std::size_t joint : {0u, 1u, 2u, 4u}) {
     const double fs = plant_test::rvm1_actuators()[joint].joint_friction.breakaway;
     for (double factor : {0.9, 1.2}) {
