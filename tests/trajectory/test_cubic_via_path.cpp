@@ -69,7 +69,10 @@ TEST_P(CubicViaPathRules, VelocityAndAccelerationAreTheDerivativesOfPosition) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothRules, CubicViaPathRules,
-                         ::testing::Values(at::ViaVelocityRule::Spline, at::ViaVelocityRule::Heuristic));
+                         ::testing::Values(at::ViaVelocityRule::Spline, at::ViaVelocityRule::Heuristic),
+                         [](const ::testing::TestParamInfo<at::ViaVelocityRule>& info) {
+                           return info.param == at::ViaVelocityRule::Spline ? "Spline" : "Heuristic";
+                         });
 
 TEST(CubicViaPath, SplineAccelerationIsContinuousToo) {
   const at::CubicViaPath path = sine_vias(at::ViaVelocityRule::Spline);
