@@ -55,7 +55,7 @@ LINKS = [
                   Solid("box", (0.20, 0.16, 0.118), (0.0, 0.0, 0.089), 7.6, GREY)]),        # RV-M1 base
     ("waist_link", [Solid("cylinder", (0.065, 0.152), (0.0, 0.0, 0.076), 4.0, ORANGE)]),
     ("upper_arm", [Solid("box", (0.31, 0.08, 0.09), (0.125, 0.0, 0.0), 3.5, GREY)]),
-    ("forearm", [Solid("box", (0.20, 0.07, 0.07), (-0.08, 0.0, 0.0), 2.5, GREY)]),
+    ("forearm", [Solid("box", (0.16, 0.07, 0.07), (-0.07, 0.0, 0.0), 2.5, GREY)]),  # ends short of the roll flange
     ("wrist_link", [Solid("box", (0.06, 0.06, 0.06), (0.0, 0.0, 0.0), 0.6, ORANGE)]),
     ("roll_link", [Solid("cylinder", (0.03, 0.072), (0.0, 0.0, 0.036), 0.3, STEEL)]),
     ("hand", [Solid("box", (0.07, 0.035, 0.12), (0.0, 0.0, 0.06), 0.5, DARK)]),
@@ -65,7 +65,7 @@ LINKS = [
 D2R = math.pi / 180
 # name, type, parent, child, xyz, rpy, (lower, upper, velocity, effort) in SI
 JOINTS = [
-    ("slide", "prismatic", "base_link", "carriage", "0.3 0 0", "0 0 0", (-0.5, 0.5, 0.4, 220.0), "1 0 0"),
+    ("slide", "prismatic", "base_link", "carriage", "0.3 0 0", "0 0 0", (-0.5, 0.5, 0.4, 133.0), "1 0 0"),
     ("waist", "revolute", "carriage", "waist_link", "0 0 0.148", "0 0 " + HALF_PI, (-150 * D2R, 150 * D2R, 120 * D2R, 45.0), "0 0 1"),
     ("shoulder", "revolute", "waist_link", "upper_arm", "0 0 0.152", HALF_PI + " -" + HALF_PI + " 0", (-30 * D2R, 100 * D2R, 72 * D2R, 76.0), "0 0 1"),
     ("elbow", "revolute", "upper_arm", "forearm", "0.25 0 0", "0 0 -" + HALF_PI, (-100 * D2R, 10 * D2R, 109 * D2R, 50.0), "0 0 1"),

@@ -20,7 +20,7 @@ actuators:
     transmission: {gear_ratio: 216.0, backlash: 5.236e-4, stiffness: 5000.0, damping: 15.0}
     friction:
       motor: {coulomb: 0.011, breakaway: 0.0143, stribeck_velocity: 5.0, viscous: 1.2e-5}
-      joint: {coulomb: 0.3, breakaway: 0.39, stribeck_velocity: 0.02, viscous: 0.2, smoothing_velocity: 0.01}
+      joint: {coulomb: 0.3, breakaway: 0.39, stribeck_velocity: 0.02, viscous: 0.2, smoothing_velocity: 0.03}
     encoder: {ppr: 200, quadrature: 4}
   J3:  # shoulder
     amplifier: {command_limit: 10.0, gain: 2.4, supply_voltage: 24.0, current_limit: 4.0}

@@ -79,18 +79,18 @@
   </link>
   <link name="forearm">
     <inertial>
-      <origin xyz="-0.08 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.07 0 0" rpy="0 0 0"/>
       <mass value="2.5"/>
-      <inertia ixx="0.00204166667" ixy="0" ixz="0" iyy="0.00935416667" iyz="0" izz="0.00935416667"/>
+      <inertia ixx="0.00204166667" ixy="0" ixz="0" iyy="0.00635416667" iyz="0" izz="0.00635416667"/>
     </inertial>
     <visual>
-      <origin xyz="-0.08 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.07 0.07"/></geometry>
+      <origin xyz="-0.07 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.16 0.07 0.07"/></geometry>
       <material name="forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.08 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.07 0.07"/></geometry>
+      <origin xyz="-0.07 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.16 0.07 0.07"/></geometry>
     </collision>
   </link>
   <link name="wrist_link">
@@ -153,7 +153,7 @@
     <child link="carriage"/>
     <origin xyz="0.3 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.5" upper="0.5" velocity="0.40000000000000002" effort="220"/>
+    <limit lower="-0.5" upper="0.5" velocity="0.40000000000000002" effort="133"/>
   </joint>
   <joint name="waist" type="revolute">
     <parent link="carriage"/>
