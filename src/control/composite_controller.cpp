@@ -36,6 +36,7 @@ CompositeController::CompositeController(const ControllerConfig& cfg)
       n_(cfg.num_joints),
       p_(cfg.kind == ControllerKind::Pid ? 0 : cfg.paper_joints),
       universe_(cfg.flc.universe_limit),
+      ec_factor_(cfg.flc.error_change_per_second ? 1.0 / cfg.sample_period : 1.0),
       beta_e_(per_joint(cfg.flc.beta_error, p_)),
       beta_ec_(per_joint(cfg.flc.beta_error_change, p_)),
       beta_u_(per_joint(cfg.flc.beta_output, p_)),
@@ -138,7 +139,7 @@ void CompositeController::update(std::int64_t k, std::span<const double> referen
   for (std::size_t i = 0; i < p_; ++i) {
     const double ec = has_prev_ ? e_[i] - e_prev_[i] : 0.0;  // eq. (15)
     const double E = std::clamp(beta_e_[i] * e_[i], -universe_, universe_);
-    const double EC = std::clamp(beta_ec_[i] * ec, -universe_, universe_);
+    const double EC = std::clamp(beta_ec_[i] * ec_factor_ * ec, -universe_, universe_);
     const RuleFiring f = fire_rules(E, EC, universe_);
     const double du = beta_u_[i] * defuzzify(tables_[i], f);
     const double u = std::clamp(u_prev_[i] + du, vmin_, vmax_);  // eq. (16), bounded state

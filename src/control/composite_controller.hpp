@@ -60,6 +60,7 @@ class CompositeController final : public Controller {
   std::size_t n_;  // all controlled joints
   std::size_t p_;  // joints under the fuzzy law (0 for kind pid)
   double universe_;
+  double ec_factor_;  // 1, or 1 / sample_period when ec is read per second
   std::vector<double> beta_e_, beta_ec_, beta_u_, gamma_, varsigma_;
   double forward_gain_, consequent_limit_;
   std::size_t delay_;

@@ -44,6 +44,9 @@ struct FlcParams {
   std::vector<double> beta_error_change = {1.0, 0.5, 0.8, 2.0, 2.0};     ///< beta_i^2, 1/mm or 1/deg
   std::vector<double> beta_output = {0.5, 0.5, 0.5, 0.3, 1.0};           ///< beta_i^3, V per unit
   double universe_limit = 1.0;  ///< half width of the normalised universe (estimate: Fig. 5 is not legible)
+  /// false (default, eq. 15 literally): ec = e(k) - e(k-1) per sample. true: ec is divided by
+  /// the sample period (mm/s, deg/s) before beta^2 — an alternative reading, see README.
+  bool error_change_per_second = false;
 };
 
 /// Self-organizing rule modification, eq. (2). The learning signal uses the scaled and

@@ -59,3 +59,27 @@ TEST(CouplingNetwork, LmFitsAFixedSample) {
   }
   EXPECT_LT(cost, 1e-10);
 }
+
+TEST(CouplingNetwork, SteepestDescentVariantLowersTheCostMoreSlowlyThanLm) {
+  HfncParams sd_params;
+  sd_params.use_lm = false;
+  sd_params.learning_rate = 0.5;
+  auto fit = [](const HfncParams& p, int updates) {
+    CouplingNetwork net(4, 2, p);
+    const std::vector<double> x = {0.2, -0.4, 0.1, 0.3};
+    const std::vector<double> target = {0.5, -0.3};
+    double cost = 0;
+    for (int n = 0; n <= updates; ++n) {
+      const auto u = net.evaluate(x);
+      const std::vector<double> e = {target[0] - u[0], target[1] - u[1]};
+      cost = 0.5 * (e[0] * e[0] + e[1] * e[1]);
+      if (n < updates) net.train(e);
+    }
+    return cost;
+  };
+  const double initial = fit(sd_params, 0);
+  const double sd = fit(sd_params, 10);
+  const double lm = fit(HfncParams{}, 10);
+  EXPECT_LT(sd, initial);
+  EXPECT_LT(lm, 1e-3 * sd);
+}

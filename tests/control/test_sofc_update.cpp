@@ -80,3 +80,20 @@ TEST(SofcUpdate, RewardDelayCreditsTheRulesThatFiredDSamplesEarlier) {
   EXPECT_NEAR(t[3][3], 0.7 * 0.7 * signal, 1e-12);
   EXPECT_EQ(t[4][3], 0.0);  // the rule firing now (k = 3) is not credited yet
 }
+
+TEST(SofcUpdate, ErrorChangePerSecondScalesEcBySamplePeriod) {
+  ControllerConfig cfg = one_joint_sofc();
+  cfg.flc.error_change_per_second = true;
+  cfg.flc.beta_error_change = {0.01};  // ec = -0.03 per sample = -6 per second -> EC = -0.06
+  CompositeController c(cfg);
+  std::array<double, 1> u{};
+  const std::array<double, 1> r{1.05}, y0{1.0}, y1{1.03};
+  c.update(0, r, y0, u);
+  c.update(1, r, y1, u);
+  // Same numbers as the per-sample case above (beta2 = 2 per sample): same table.
+  CompositeController ref(one_joint_sofc());
+  ref.update(0, r, y0, u);
+  ref.update(1, r, y1, u);
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) EXPECT_NEAR(c.rule_table(0)[i][j], ref.rule_table(0)[i][j], 1e-12);
+}
