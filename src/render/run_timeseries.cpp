@@ -34,8 +34,9 @@ RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
   if (!std::getline(in, line)) throw RenderError(csv.string() + ": empty file, expected a header line");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::map<std::string, std::size_t, std::less<>> column;
-  const auto header = split(line);
-  for (std::size_t i = 0; i < header.size(); ++i) column.emplace(std::string(header[i]), i);
+  std::vector<std::string> header;  // owned copies: `line` is reused for the data rows
+  for (std::string_view cell : split(line)) header.emplace_back(cell);
+  for (std::size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
   auto find = [&](const std::string& name, bool required) -> std::optional<std::size_t> {
     const auto it = column.find(name);
     if (it == column.end()) {
@@ -82,7 +83,7 @@ RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
       const std::string_view cell = cells[col];
       const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
       if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v))
-        throw RenderError(csv.string() + ":" + std::to_string(line_no) + ": column '" + std::string(header[col]) +
+        throw RenderError(csv.string() + ":" + std::to_string(line_no) + ": column '" + header[col] +
                           "': not a finite number: '" + std::string(cell) + "'");
       return v;
     };

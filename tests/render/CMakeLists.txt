@@ -1,0 +1,44 @@
+# Tests of the render layer (GoogleTest), of `armbench render` and of scripts/plot on a small
+# synthetic results tree generated in the build directory.
+if(NOT TARGET armbench_render)
+  return()
+endif()
+
+add_executable(test_render test_render_pose.cpp test_render_errors.cpp)
+target_link_libraries(test_render PRIVATE armbench_render armbench_model GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_render PRIVATE
+  ARMBENCH_TEST_URDF="${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf"
+  ARMBENCH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+gtest_discover_tests(test_render PROPERTIES LABELS render)
+
+# A tiny results tree in the exact shared-design CSV formats (generator beside this file).
+set(ARMBENCH_FAKE_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/fake_results)
+add_test(NAME render.make_fake_results
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_fake_results.py ${ARMBENCH_FAKE_RESULTS})
+set_tests_properties(render.make_fake_results PROPERTIES FIXTURES_SETUP render_fake_results LABELS render)
+
+add_test(NAME render.plot_script_writes_every_figure
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_outputs.py
+                 ${PROJECT_SOURCE_DIR}/scripts/plot ${ARMBENCH_FAKE_RESULTS})
+set_tests_properties(render.plot_script_writes_every_figure PROPERTIES
+  FIXTURES_REQUIRED render_fake_results LABELS "render;plot")
+
+if(TARGET armbench)
+  set(urdf ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  # Stills, frames, the MP4 (when ffmpeg is installed) and the Case 3 square figure.
+  add_test(NAME render.cli_case3_writes_pictures
+           COMMAND sh -c "rm -rf '${out}' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --out '${out}' --model '${urdf}' --size 320x240 && for f in still_start.png still_end.png square_paths.png frames/frame_00000.png frames/frame_00025.png; do test -s '${out}'/$f || { echo missing $f; exit 1; }; done && { ! command -v ffmpeg >/dev/null || test -s '${out}/motion.mp4'; }")
+  set_tests_properties(render.cli_case3_writes_pictures PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+  # Chosen samples only.
+  add_test(NAME render.cli_chosen_samples
+           COMMAND sh -c "rm -rf '${out}_samples' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case1' --out '${out}_samples' --model '${urdf}' --controller sofc --cycle 3 --frames 0,0.5 --size 160x120 && test -s '${out}_samples/sample_t0.000.png' && test -s '${out}_samples/sample_t0.500.png'")
+  set_tests_properties(render.cli_chosen_samples PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+  # Bad input: a clear message and a non-zero exit.
+  add_test(NAME render.cli_missing_csv_fails
+           COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case2' --controller flc --out '${out}_bad' --model '${urdf}' 2>'${out}_bad.err'; rc=$?; cat '${out}_bad.err'; test $rc -ne 0 && grep -q 'has no timeseries_flc_c<N>.csv' '${out}_bad.err'")
+  set_tests_properties(render.cli_missing_csv_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+  add_test(NAME render.cli_bad_size_fails
+           COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --size 640by480 --out '${out}_size' --model '${urdf}' 2>'${out}_size.err'; rc=$?; cat '${out}_size.err'; test $rc -ne 0 && grep -q -- '--size' '${out}_size.err'")
+  set_tests_properties(render.cli_bad_size_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+endif()
