@@ -262,6 +262,13 @@ void MultibodyWorld::set_friction_limit(std::size_t joint, double force, double 
 
 void MultibodyWorld::step(double dt) { world_->stepSimulation(dt, 0); }
 
+int MultibodyWorld::contact_count() const {
+  int n = 0;
+  btDispatcher* d = world_->getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) n += d->getManifoldByIndexInternal(i)->getNumContacts();
+  return n;
+}
+
 Eigen::Isometry3d MultibodyWorld::link_frame(std::size_t link_index) const {
   const auto& p = placement_[link_index];
   Eigen::Isometry3d com = Eigen::Isometry3d::Identity();  // the base: at the world origin

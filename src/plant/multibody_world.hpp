@@ -64,6 +64,8 @@ class MultibodyWorld {
   /// World frame of URDF link `link_index` (the URDF link frame, not the COM frame).
   Eigen::Isometry3d link_frame(std::size_t link_index) const;
   bool locked(std::size_t joint) const { return options_.locked[joint]; }
+  /// Contact points found by the last step's collision detection (0 without self-collision).
+  int contact_count() const;
   btMultiBody& multibody() { return *body_; }
 
  private:

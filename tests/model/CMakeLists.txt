@@ -11,3 +11,20 @@ if(TARGET armbench_kinematics)
   target_compile_definitions(test_model_vs_dh PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_model_vs_dh)
 endif()
+
+# The CLI on bad input: a clear error naming file/field/value and a non-zero exit.
+if(TARGET armbench)
+  add_test(NAME cli_model_prints_joints_and_mass
+           COMMAND armbench model ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
+  set_tests_properties(cli_model_prints_joints_and_mass PROPERTIES
+    PASS_REGULAR_EXPRESSION "J4 elbow +revolute +range +-100.000 ..   +10.000 deg.*total mass: ")
+  foreach(bad negative_mass malformed)
+    add_test(NAME cli_model_rejects_${bad}
+             COMMAND sh -c "\"$1\" model \"$2\" 2>&1; test $? -ne 0 && echo EXIT_NONZERO" sh
+                     $<TARGET_FILE:armbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/${bad}.urdf)
+  endforeach()
+  set_tests_properties(cli_model_rejects_negative_mass PROPERTIES
+    PASS_REGULAR_EXPRESSION "negative_mass.urdf: field 'link\\[upper_arm\\]/inertial/mass' = '-3.5'.*EXIT_NONZERO")
+  set_tests_properties(cli_model_rejects_malformed PROPERTIES
+    PASS_REGULAR_EXPRESSION "malformed.urdf: field 'robot'.*malformed URDF.*EXIT_NONZERO")
+endif()

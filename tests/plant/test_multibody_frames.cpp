@@ -54,6 +54,28 @@ TEST(MultibodyFrames, BulletToolPointEqualsDhToolPoint) {
 }
 #endif
 
+TEST(MultibodyFrames, SelfCollisionFindsNoContactAtHomeButFindsAFoldedArm) {
+  const auto& m = plant_test::rvm1();
+  plant::MultibodyOptions opt;
+  opt.self_collision = true;
+  opt.gravity = false;
+  {
+    plant::MultibodyWorld world(m, opt);
+    world.set_state({0, 0, 0.35, -0.52, 0.17, 0}, {});
+    world.step(5e-4);
+    EXPECT_EQ(world.contact_count(), 0);
+  }
+  {
+    // Shoulder at +100 deg and the elbow folded to +30 deg (past its +10 deg stop, so limits
+    // off) put the hand into the carriage and the rail (tool point at z = -13 mm).
+    opt.joint_limits = false;
+    plant::MultibodyWorld world(m, opt);
+    world.set_state({0, 0, 100 * 0.017453292519943295, 30 * 0.017453292519943295, 0.0, 0}, {});
+    world.step(5e-4);
+    EXPECT_GT(world.contact_count(), 0);
+  }
+}
+
 TEST(MultibodyFrames, FramesFollowTheSimulationAfterSteps) {
   // After stepping (arm falling under gravity without drives), Bullet's frames still equal the
   // URDF frames evaluated at Bullet's joint positions.

@@ -80,8 +80,11 @@ TEST(RobotPlant, ReversingTheWaistMotorCrossesTheBacklashBeforeTheLinkFollows) {
   // touches, reverse at once: the motor (and so the encoder) travels through the dead band while
   // the link, held by its friction, stays where it is, until the other flank touches. The width
   // is measured between the two touch-downs (where contact starts, the damping pushes the same
-  // way as the spring, so "torque != 0" marks the geometric flank exactly).
-  auto p = make();
+  // way as the spring, so "torque != 0" marks the geometric flank exactly). Exact joint stiction
+  // so that the link really stands still while the motor crosses the gap.
+  PlantOptions o;
+  o.exact_joint_stiction = true;
+  auto p = make(o);
   p.reset(kHome);
   const auto& a = plant_test::rvm1_actuators()[1];
   double step_travel = 0.0, previous = p.motor_state(1).deflection;
