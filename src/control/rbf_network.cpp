@@ -63,7 +63,7 @@ void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, doub
       const double d = x[k] - zi[k];
       dist2 += d * d;
     }
-    const double hi = std::exp(-dist2 / (2.0 * sigma[i] * sigma[i]));  // Gaussian R(|X - Z_i|), eq. 3
+    const double hi = std::exp(-0.5 * dist2 / (sigma[i] * sigma[i]));  // Gaussian R(|X - Z_i|), eq. 3
     d2[i] = dist2;
     h[i] = hi;
     const double* wi = w + i * n_;
