@@ -43,7 +43,7 @@ CompositeController::CompositeController(const ControllerConfig& cfg)
       gamma_(per_joint(cfg.sofc.gamma, p_)),
       varsigma_(per_joint(cfg.sofc.varsigma, p_)),
       forward_gain_(cfg.sofc.forward_gain),
-      consequent_limit_(cfg.sofc.consequent_limit),
+      consequent_limit_(cfg.sofc.consequent_limit > 0.0 ? cfg.sofc.consequent_limit : cfg.flc.universe_limit),
       delay_(cfg.sofc.reward_delay),
       input_scale_(per_joint(cfg.rbfn.input_scale, 2 * p_)),
       input_offset_(per_joint(cfg.rbfn.input_offset, 2 * p_)),

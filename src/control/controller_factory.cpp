@@ -76,7 +76,7 @@ void validate(const ControllerConfig& cfg) {
       if (!(std::isfinite(v) && v >= 0.0 && v <= 1.0)) fail(f, "must be in [0, 1]", v);
     });
     positive("sofc.forward_gain", cfg.sofc.forward_gain);
-    positive("sofc.consequent_limit", cfg.sofc.consequent_limit);
+    non_negative("sofc.consequent_limit", cfg.sofc.consequent_limit);  // 0 = universe_limit
     if (cfg.sofc.reward_delay > 1000) fail("sofc.reward_delay", "must be at most 1000 samples",
                                            static_cast<double>(cfg.sofc.reward_delay));
   }

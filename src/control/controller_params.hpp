@@ -57,7 +57,7 @@ struct SofcParams {
   std::vector<double> varsigma = {0.5};   ///< weighting distribution varsigma_i (paper: 0.5)
   double forward_gain = 1.0;              ///< M, the direct forward system gain (paper: 1)
   std::size_t reward_delay = 0;           ///< d: the rules that fired at k-d are credited with e(k), ec(k)
-  double consequent_limit = 1.0;          ///< |consequent| bound, output-universe units (= universe_limit)
+  double consequent_limit = 0.0;          ///< |consequent| bound, output-universe units; 0 = flc.universe_limit
 };
 
 /// Radial basis function network (eq. 3) trained online by Levenberg-Marquardt (eqs. 5-13).

@@ -97,3 +97,16 @@ TEST(SofcUpdate, ErrorChangePerSecondScalesEcBySamplePeriod) {
   for (int i = 0; i < 7; ++i)
     for (int j = 0; j < 7; ++j) EXPECT_NEAR(c.rule_table(0)[i][j], ref.rule_table(0)[i][j], 1e-12);
 }
+
+TEST(SofcUpdate, ConsequentsStayWithinTheUniverseByDefault) {
+  ControllerConfig cfg = one_joint_sofc();
+  cfg.flc.universe_limit = 3.0;  // consequent_limit 0 => follows the universe
+  CompositeController c(cfg);
+  std::array<double, 1> u{};
+  const std::array<double, 1> r{10.0}, y{0.0};  // large constant error: PB rules keep growing
+  for (int k = 0; k < 200; ++k) c.update(k, r, y, u);
+  double largest = 0;
+  for (const auto& row : c.rule_table(0))
+    for (double v : row) largest = std::max(largest, std::abs(v));
+  EXPECT_DOUBLE_EQ(largest, 3.0);
+}
