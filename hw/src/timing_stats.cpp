@@ -44,18 +44,20 @@ StatSummary summarize(std::vector<double> v) {
 TimingSummary TimingRecorder::summary() const {
   TimingSummary t;
   t.nominal_period_us = nominal_ns_ / 1e3;
-  std::vector<double> period, jitter, exec;
+  std::vector<double> period, jitter, exec, rate;
   for (std::size_t k = 0; k < count_; ++k) {
     exec.push_back(exec_[k] / 1e3);
     if (k > 0) {
       const double p = (wake_[k] - wake_[k - 1]) / 1e3;
       period.push_back(p);
       jitter.push_back(std::abs(p - t.nominal_period_us));
+      rate.push_back(1e6 / p);
     }
   }
   t.period = summarize(period);
   t.jitter = summarize(jitter);
   t.execution = summarize(exec);
+  t.rate = summarize(rate);
   std::size_t run = 0;
   for (std::size_t k = 0; k < count_; ++k) {
     if (overrun_[k]) {
@@ -69,9 +71,9 @@ TimingSummary TimingRecorder::summary() const {
 }
 
 namespace {
-void row(std::ofstream& out, const char* name, const StatSummary& s, std::size_t overruns) {
+void row(std::ofstream& out, const char* name, const StatSummary& s, std::size_t overruns, const char* unit = "us") {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s,us,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%zu\n", name, s.samples, s.mean, s.std, s.min,
+  std::snprintf(buf, sizeof buf, "%s,%s,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%zu\n", name, unit, s.samples, s.mean, s.std, s.min,
                 s.max, s.p99, overruns);
   out << buf;
 }
@@ -85,6 +87,7 @@ void TimingRecorder::write_summary_csv(const std::filesystem::path& file) const 
   row(out, "period", t.period, t.overruns);
   row(out, "period_jitter_abs", t.jitter, t.overruns);
   row(out, "execution", t.execution, t.overruns);
+  row(out, "rate", t.rate, t.overruns, "Hz");
 }
 
 void TimingRecorder::write_cycles_csv(const std::filesystem::path& file) const {

@@ -6,7 +6,7 @@
 // Outputs: per cycle the period (wake - previous wake), the execution time (end - wake) and the
 //          overrun flag (end later than the next deadline); summary(): mean, standard deviation,
 //          max and 99th percentile of the period, of the jitter |period - nominal| and of the
-//          execution time, plus the overrun count; CSV writers for both.
+//          execution time, of the rate 1/period (Hz), plus the overrun count; CSV writers for both.
 // Storage is allocated by the constructor; record() never allocates.
 #include <cstddef>
 #include <cstdint>
@@ -23,6 +23,7 @@ struct StatSummary {
 struct TimingSummary {
   double nominal_period_us = 0;
   StatSummary period, jitter, execution;
+  StatSummary rate;  ///< Hz, 1 / period per cycle (ros2_control's "periodicity" statistic)
   std::size_t overruns = 0;
   std::size_t max_consecutive_overruns = 0;
 };

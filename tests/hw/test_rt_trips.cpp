@@ -50,9 +50,29 @@ RtRun run_rt(const std::string& name, const std::string& card_extra, const std::
   return r;
 }
 
+// experiments/case2.yaml with the PID baseline as its only controller (the trips test the
+// supervisor, not a controller; PID needs no learned state) and the model paths made absolute.
+fs::path trip_case() {
+  std::string text = slurp(ARMBENCH_SOURCE_DIR "/experiments/case2.yaml");
+  for (std::size_t p; (p = text.find("../models/")) != std::string::npos;)
+    text.replace(p, 10, ARMBENCH_SOURCE_DIR "/models/");
+  const std::size_t state = text.find("initial_state_from:");
+  if (state != std::string::npos) text.erase(state, text.find('\n', state) - state);
+  text = text.substr(0, text.find("\ncontrollers:")) + "\ncontrollers:\n  pid: {}\n";
+  // One file per test process: ctest may run the tests of this file in parallel.
+  const fs::path file = fs::path(ARMBENCH_TEST_SCRATCH) / ("trip_case2_" + std::to_string(getpid()) + ".yaml");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  return file;
+}
+
 std::string case2_args(const fs::path& out, double duration) {
-  return "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller pid --fresh --quiet --duration " +
-         std::to_string(duration) + " --out '" + out.string() + "'";
+  static const fs::path file = trip_case();
+  // Built by append: GCC 12 gives a -Wrestrict false positive on a chain of operator+ here.
+  std::string args = "'";
+  args.append(file.string()).append("' --controller pid --quiet --duration ").append(std::to_string(duration));
+  args.append(" --out '").append(out.string()).append("'");
+  return args;
 }
 
 // The index of the first of six consecutive 0 V writes covering channels 0..5, searching from `from`.
@@ -84,9 +104,13 @@ void expect_safe_stop(const RtRun& r, const std::string& fault_event, bool immed
   while (first_write_after < r.log.size() && r.log[first_write_after].event != "write") ++first_write_after;
   const std::size_t block = zero_block(r.log, immediate ? first_write_after : seen);
   ASSERT_LT(block, r.log.size()) << "no 0 V on every channel after the fault:\n" << r.output;
-  if (immediate) EXPECT_EQ(block, first_write_after) << "a controller write came between the fault and 0 V";
+  if (immediate) {
+    EXPECT_EQ(block, first_write_after) << "a controller write came between the fault and 0 V";
+  }
   for (std::size_t i = block; i < r.log.size(); ++i)
-    if (r.log[i].event == "write") EXPECT_EQ(r.log[i].requested, 0.0) << "non-zero write after the stop";
+    if (r.log[i].event == "write") {
+      EXPECT_EQ(r.log[i].requested, 0.0) << "non-zero write after the stop";
+    }
   // The last controller write before the zero block, for the latency report.
   double last_command_t = r.log[seen].t;
   for (std::size_t i = block; i-- > 0;)
@@ -158,7 +182,9 @@ TEST(RtTrips, SoftLimit) {
   const std::size_t block = zero_block(r.log, 0);
   ASSERT_LT(block, r.log.size());
   for (std::size_t i = block; i < r.log.size(); ++i)
-    if (r.log[i].event == "write") EXPECT_EQ(r.log[i].requested, 0.0);
+    if (r.log[i].event == "write") {
+      EXPECT_EQ(r.log[i].requested, 0.0);
+    }
 }
 
 TEST(RtTrips, SigtermStopsSafely) {
@@ -192,7 +218,9 @@ TEST(RtTrips, SigtermStopsSafely) {
   ASSERT_LT(block, log.size()) << output;
   EXPECT_GT(count_writes(log), 6u * 10u) << "the loop should have run a while";
   for (std::size_t i = block; i < log.size(); ++i)
-    if (log[i].event == "write") EXPECT_EQ(log[i].requested, 0.0);
+    if (log[i].event == "write") {
+      EXPECT_EQ(log[i].requested, 0.0);
+    }
   EXPECT_TRUE(fs::exists(dir / "out" / "timing.csv")) << "outputs are written after a safe stop too";
 }
 
@@ -249,7 +277,9 @@ TEST(RtBadInput, BadFilesAndArguments) {
   EXPECT_EQ(r.code, kExitBadInput) << r.output;
   EXPECT_NE(r.output.find("bogus"), std::string::npos) << r.output;
   EXPECT_EQ(count_writes(r.log), 0u);
-  r = run_rt("badcase", "", "'" + (dir / "missing_case.yaml").string() + "' --out '" + (dir / "o").string() + "'");
+  std::string missing = "'";
+  missing.append((dir / "missing_case.yaml").string()).append("' --out '").append((dir / "o").string()).append("'");
+  r = run_rt("badcase", "", missing);
   EXPECT_EQ(r.code, kExitBadInput) << r.output;
   EXPECT_NE(r.output.find("missing_case.yaml"), std::string::npos) << r.output;
   r = run_rt("badctl", "", "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller nosuch --fresh --out '" +
@@ -267,10 +297,14 @@ TEST(RtSelfTest, ReadsEveryEncoderAndWritesZeroEverywhere) {
   const RtRun r = run_rt("selftest", "", "--self-test");
   EXPECT_EQ(r.code, kExitOk) << r.output;
   EXPECT_NE(r.output.find("self-test: PASS"), std::string::npos) << r.output;
-  for (const char* j : {"J1 ", "J2 ", "J3 ", "J4 ", "J5 ", "J6 "}) EXPECT_NE(r.output.find(j), std::string::npos);
+  for (const char* j : {"J1 ", "J2 ", "J3 ", "J4 ", "J5 ", "J6 "}) {
+    EXPECT_NE(r.output.find(j), std::string::npos);
+  }
   ASSERT_GE(count_writes(r.log), 6u);
   for (const LogEntry& e : r.log)
-    if (e.event == "write") EXPECT_EQ(e.requested, 0.0);
+    if (e.event == "write") {
+      EXPECT_EQ(e.requested, 0.0);
+    }
   EXPECT_LT(zero_block(r.log, 0), r.log.size());
 }
 
