@@ -1,0 +1,40 @@
+# Tests of the experiment layer.
+#   test_experiment      case files, bad input, reference generation, metrics, CSV, atomic
+#                        directories, thresholds, paper comparison (no simulator needed)
+#   test_experiment_sim  the runner on the simulator: determinism, CLI bad input, gate bites
+#   regression           `armbench reproduce` once (fixture), then the CI gate and the claims
+if(NOT TARGET armbench_case)
+  return()
+endif()
+add_executable(test_experiment test_case_config.cpp test_outputs.cpp)
+target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+if(NOT TARGET armbench_experiment OR NOT TARGET armbench)
+  return()
+endif()
+add_executable(test_experiment_sim test_simulation.cpp)
+target_link_libraries(test_experiment_sim PRIVATE armbench_experiment GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_experiment_sim PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       ARMBENCH_EXE="$<TARGET_FILE:armbench>")
+add_dependencies(test_experiment_sim armbench)
+gtest_discover_tests(test_experiment_sim WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PROPERTIES LABELS "simulation" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# One reproduction shared by the gate and the claim tests.
+set(ARMBENCH_REGRESSION_DIR ${CMAKE_BINARY_DIR}/regression)
+add_test(NAME experiment.reproduce
+         COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR}
+                 --experiments ${PROJECT_SOURCE_DIR}/experiments --quiet --no-render)
+set_tests_properties(experiment.reproduce PROPERTIES FIXTURES_SETUP armbench_reproduction
+                     LABELS "regression" TIMEOUT 600)
+add_executable(test_experiment_regression test_regression.cpp)
+target_link_libraries(test_experiment_regression PRIVATE armbench_case GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_experiment_regression PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(t RegressionGate.AllCasesWithinThresholds PaperClaims.ReportedWithTheirNumbers
+          PaperClaims.VerdictsMatchTheMetricsFiles)
+  add_test(NAME experiment.${t} COMMAND test_experiment_regression --gtest_filter=${t})
+  set_tests_properties(experiment.${t} PROPERTIES FIXTURES_REQUIRED armbench_reproduction LABELS "regression"
+                       ENVIRONMENT "ARMBENCH_REGRESSION_DIR=${ARMBENCH_REGRESSION_DIR}")
+endforeach()
