@@ -7,6 +7,7 @@
 // Errors : a bad URDF is a ConfigError (file, field, value) -> "armbench: error: ..." exit 2.
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "app/command_registry.hpp"
@@ -23,7 +24,11 @@ std::string default_urdf() {
   const std::string installed = std::string(ARMBENCH_MODELS_INSTALL_DIR) + "/rvm1_slide.urdf";
   if (std::filesystem::exists(installed)) return installed;
 #endif
-  return local;  // load_urdf reports the missing file
+  throw std::runtime_error("no URDF given, none at ./" + local
+#ifdef ARMBENCH_MODELS_INSTALL_DIR
+                           + " nor at " ARMBENCH_MODELS_INSTALL_DIR "/rvm1_slide.urdf"
+#endif
+  );
 }
 
 std::function<int()> setup_model(CLI::App& root) {
