@@ -42,11 +42,12 @@ void apply_controller_yaml(const YamlNode& node, control::ControllerConfig& cfg)
   set_count(node, "paper_joints", cfg.paper_joints);
   if (node.has("flc")) {
     const YamlNode b = node.at("flc");
-    b.only_keys({"beta_error", "beta_error_change", "beta_output", "universe_limit"});
+    b.only_keys({"beta_error", "beta_error_change", "beta_output", "universe_limit", "error_change_per_second"});
     set_vec(b, "beta_error", cfg.flc.beta_error);
     set_vec(b, "beta_error_change", cfg.flc.beta_error_change);
     set_vec(b, "beta_output", cfg.flc.beta_output);
     set_num(b, "universe_limit", cfg.flc.universe_limit);
+    set_bool(b, "error_change_per_second", cfg.flc.error_change_per_second);
   }
   if (node.has("sofc")) {
     const YamlNode b = node.at("sofc");

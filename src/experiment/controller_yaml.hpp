@@ -2,7 +2,8 @@
 // Fills the control core's ControllerConfig from a case YAML, strictly.
 //
 // Input : a YAML mapping with any of the optional blocks (unknown keys are errors):
-//           paper_joints, flc {beta_error, beta_error_change, beta_output, universe_limit},
+//           paper_joints, flc {beta_error, beta_error_change, beta_output, universe_limit,
+//                error_change_per_second},
 //           sofc {gamma, varsigma, forward_gain, reward_delay, consequent_limit},
 //           rbfn {hidden, initial_centre, initial_centre_spread, initial_width, initial_weight,
 //                 input_scale, input_offset, output_bound, mu_initial, eta, mu_min, mu_max,

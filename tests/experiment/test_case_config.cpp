@@ -4,6 +4,7 @@
 
 #include "common/config_error.hpp"
 #include "experiment/case_config.hpp"
+#include "experiment/controller_yaml.hpp"
 #include "experiment/reference.hpp"
 #include "model/robot_model.hpp"
 #include "test_support.hpp"
@@ -188,6 +189,42 @@ TEST(CaseConfigBadInput, NonFiniteNumber) {
   std::string t = case_text("case2");
   replace_once(t, "hold_s: 2.5", "hold_s: .nan");
   EXPECT_EQ(expect_config_error(t, "nan").field(), "trajectory.hold_s");
+}
+
+}  // namespace
+}  // namespace armbench::experiment
+
+namespace armbench::experiment {
+namespace {
+
+TEST(ControllerYaml, EveryBlockReachesTheConfig) {
+  const YamlNode n = YamlNode::parse(
+      "paper_joints: 5\n"
+      "flc: {beta_error: [1, 2, 3, 4, 5], universe_limit: 2, error_change_per_second: true}\n"
+      "sofc: {gamma: 0.3, varsigma: [0.1, 0.2, 0.3, 0.4, 0.5], reward_delay: 2}\n"
+      "rbfn: {hidden: 12, input_scale: [1, 100], initial_centre_spread: 10}\n"
+      "pid: {kp: 3}\n"
+      "hfnc: {use_lm: false, seed: 7}\n"
+      "safety: {voltage_max: 5, voltage_min: -5, fault_action: zero}\n",
+      "inline.yaml");
+  control::ControllerConfig cfg;
+  apply_controller_yaml(n, cfg);
+  EXPECT_EQ(cfg.flc.beta_error, (std::vector<double>{1, 2, 3, 4, 5}));
+  EXPECT_DOUBLE_EQ(cfg.flc.universe_limit, 2.0);
+  EXPECT_TRUE(cfg.flc.error_change_per_second);
+  EXPECT_EQ(cfg.sofc.gamma, (std::vector<double>{0.3}));
+  EXPECT_EQ(cfg.sofc.varsigma.size(), 5u);
+  EXPECT_EQ(cfg.sofc.reward_delay, 2u);
+  EXPECT_EQ(cfg.rbfn.hidden, 12u);
+  EXPECT_EQ(cfg.rbfn.input_scale, (std::vector<double>{1, 100}));
+  EXPECT_EQ(cfg.pid.kp, (std::vector<double>{3}));
+  EXPECT_FALSE(cfg.hfnc.use_lm);
+  EXPECT_EQ(cfg.hfnc.seed, 7u);
+  EXPECT_EQ(cfg.safety.fault_action, control::FaultAction::Zero);
+  EXPECT_DOUBLE_EQ(cfg.safety.voltage_max, 5.0);
+  // Untouched fields keep the paper defaults.
+  EXPECT_DOUBLE_EQ(cfg.rbfn.initial_width, 20.0);
+  EXPECT_THROW(apply_controller_yaml(YamlNode::parse("safety: {fault_action: panic}\n", "x.yaml"), cfg), ConfigError);
 }
 
 }  // namespace
