@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "common/config_error.hpp"
@@ -142,6 +143,9 @@ RobotModel load_urdf(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
 
+  // console_bridge's handler is process-global: serialise concurrent loads.
+  static std::mutex console_mutex;
+  std::lock_guard<std::mutex> lock(console_mutex);
   CapturingOutputHandler handler;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&handler);
