@@ -26,21 +26,23 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     return result;
   }
   supervisor.start(in);
-  long long last_read = monotonic_ns();
-  long long deadline = last_read + period_ns;
+  // The encoder-jump bound uses the longest time the two samples can be apart: from the START of
+  // the previous read to the END of this one (a preemption inside a read must not look like a jump).
+  long long previous_read_start = monotonic_ns();
+  long long deadline = previous_read_start + period_ns;
 
   for (std::size_t k = 0; k < reference.size(); ++k) {
     sleep_until_ns(deadline);
     const long long wake = monotonic_ns();
     const I16 rc = hw.read(in);
-    const long long read_time = monotonic_ns();
+    const long long read_end = monotonic_ns();
     if (rc != ERR_NoError) {
       result.card_error = rc;
       result.trip = Trip{TripReason::CardIo, static_cast<long>(k), -1, double(rc), 0};
       break;
     }
-    const double dt = (read_time - last_read) * 1e-9;
-    last_read = read_time;
+    const double dt = (read_end - previous_read_start) * 1e-9;
+    previous_read_start = wake;
     const experiment::JointSample& ref = reference[k];
     result.trip = supervisor.check(static_cast<long>(k), in, ref, dt, consecutive_overruns,
                                    controller.fault().active(), stop != 0);

@@ -6,17 +6,17 @@
 set -euo pipefail
 build=$1 src=$2 scratch=$3 cpack=$4 bindir=$5 sysconfdir=$6 datadir=$7
 rm -rf "$scratch" && mkdir -p "$scratch/pkgs"
-( cd "$build" && "$cpack" -G DEB -B "$scratch/pkgs" >"$scratch/cpack.log" 2>&1 ) || { cat "$scratch/cpack.log"; exit 1; }
+( cd "$build" && "$cpack" -G DEB -B "$scratch/cpack" -D CPACK_OUTPUT_FILE_PREFIX="$scratch/pkgs" >"$scratch/cpack.log" 2>&1 ) || { cat "$scratch/cpack.log"; exit 1; }
 deb=$(ls "$scratch"/pkgs/armbench-rt_*.deb)
 echo "package: $deb"
-dpkg-deb --info "$deb" | grep -q "Package: armbench-rt"
+dpkg-deb --info "$deb" | grep "Package: armbench-rt" >/dev/null  # (no -q: an early exit would SIGPIPE dpkg-deb under pipefail)
 contents=$(dpkg-deb --contents "$deb")
 for f in "$bindir/armbench-rt" "$sysconfdir/armbench/rt.yaml" "$datadir/armbench/experiments/case2.yaml" \
          "$datadir/armbench/models/rvm1_slide.urdf" "armbench-rt.service"; do
   grep -q -- "${f#/}" <<<"$contents" || { echo "missing in package: $f"; exit 1; }
 done
 # The conffile and the unit's real-time settings.
-dpkg-deb --ctrl-tarfile "$deb" | tar -xO ./conffiles | grep -qx "$sysconfdir/armbench/rt.yaml"
+dpkg-deb --ctrl-tarfile "$deb" | tar -xO ./conffiles | grep -x "$sysconfdir/armbench/rt.yaml" >/dev/null
 root="$scratch/root"
 "$src/scripts/flash" --root "$root" "$deb"
 unit=$(find "$root" -name armbench-rt.service)

@@ -15,7 +15,7 @@
 // plant the execution time after its read, and the robot rests under gravity at 0 V for the few
 // milliseconds between the card's power-up and the first cycle. Tolerance (kRelTol, kAbsTol):
 // each channel's max and RMS error agree within 10 % of the simulator's value plus an absolute
-// floor of 0.02 mm / 0.02 deg (2 encoder counts' worth on the coarsest axis). Measured on this
+// floor of 0.02 mm / 0.02 deg (8 counts on J1, 4 on J6, the coarsest axis). Measured on this
 // machine (loaded by parallel builds): within 1 % on every channel (PID; J1 max 1.5675 vs 1.5600
 // mm, RMS 0.7135 vs 0.7139 mm). A different controller (FLC, simulator) is far outside it.
 #include <gtest/gtest.h>
