@@ -18,6 +18,9 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
   int consecutive_overruns = 0;
 
   // The first reading seeds the encoder-jump check; the first deadline is one period away.
+  // The encoder-jump bound uses the longest time two samples can be apart: from the START of the
+  // previous read to the END of this one (a preemption inside a read must not look like a jump).
+  long long previous_read_start = monotonic_ns();
   if ((result.card_error = hw.read(in)) != ERR_NoError) {
     result.trip.reason = TripReason::CardIo;
     result.trip.cycle = 0;
@@ -26,10 +29,7 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     return result;
   }
   supervisor.start(in);
-  // The encoder-jump bound uses the longest time the two samples can be apart: from the START of
-  // the previous read to the END of this one (a preemption inside a read must not look like a jump).
-  long long previous_read_start = monotonic_ns();
-  long long deadline = previous_read_start + period_ns;
+  long long deadline = monotonic_ns() + period_ns;
 
   for (std::size_t k = 0; k < reference.size(); ++k) {
     sleep_until_ns(deadline);
@@ -46,7 +46,11 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     const experiment::JointSample& ref = reference[k];
     result.trip = supervisor.check(static_cast<long>(k), in, ref, dt, consecutive_overruns,
                                    controller.fault().active(), stop != 0);
-    if (result.trip.active()) break;
+    if (result.trip.active()) {
+      // The tripping cycle's timing is kept too (a late wake-up is often the story of a trip).
+      timing.record(wake, monotonic_ns(), deadline + period_ns);
+      break;
+    }
 
     controller.update(static_cast<std::int64_t>(k), std::span<const double>(ref.data(), n),
                       std::span<const double>(in.position.data(), n), std::span<double>(command.data(), n));
