@@ -60,6 +60,12 @@ std::function<int()> setup_reproduce(CLI::App& root) {
                   r.cases.size(), r.simulated_time_s, r.wall_time_s,
                   r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, a->jobs);
     std::cout << line;
+    for (const auto& c : r.cases) {
+      std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
+                    c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
+                    c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
+      std::cout << line;
+    }
     for (const auto& c : r.report.claims) {
       std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
                 << " (" << c.numbers << ")\n";

@@ -229,3 +229,20 @@ TEST(ControllerYaml, EveryBlockReachesTheConfig) {
 
 }  // namespace
 }  // namespace armbench::experiment
+
+namespace armbench::experiment {
+namespace {
+
+TEST(CaseConfig, InitialStateIsResolvedBesideTheOutputDirectory) {
+  CaseConfig cfg;
+  EXPECT_EQ(resolve_initial_state_dir(cfg, "results/case2"), std::nullopt);
+  cfg.initial_state_from = "case1";
+  EXPECT_EQ(resolve_initial_state_dir(cfg, "results/case2"), std::filesystem::path("results/case1"));
+  EXPECT_EQ(resolve_initial_state_dir(cfg, "results/case2/"), std::filesystem::path("results/case1"));
+  cfg.initial_state_from = "/abs/run";
+  EXPECT_EQ(resolve_initial_state_dir(cfg, "results/case2"), std::filesystem::path("/abs/run"));
+  EXPECT_EQ(learned_state_file("results/case1", "sofc"), std::filesystem::path("results/case1/learned_sofc.txt"));
+}
+
+}  // namespace
+}  // namespace armbench::experiment
