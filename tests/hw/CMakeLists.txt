@@ -22,7 +22,8 @@ if(TARGET armbench_plant)
 endif()
 gtest_discover_tests(test_hw_units DISCOVERY_TIMEOUT 30)
 
-if(NOT TARGET armbench-rt OR NOT TARGET armbench_virtual_pci8136)
+# The process tests run armbench-rt against the virtual card: not when it links the vendor library.
+if(NOT TARGET armbench-rt OR NOT TARGET armbench_virtual_pci8136 OR ARMBENCH_PCI8136_LIB)
   return()
 endif()
 set(_hw_defs
