@@ -1,13 +1,16 @@
 // bench_plant: the cost of the actuator layer. One full RobotPlant step (six drive trains with
-// backlash, stick-slip motor friction, joint friction motors, encoders) against a bare btMultiBody
-// step of the same model (same limits, same colliders, no drives, no friction constraints, Bullet's
-// default 10 solver iterations), in the same run. The ratio of the two is the number to report.
+// backlash, stick-slip motor friction, smooth joint friction, encoders) against a bare btMultiBody
+// step of the same model (same MultibodyWorld configuration: limits, colliders, solver) that
+// replays the joint torques the plant applied, so both integrate the same trajectory and only the
+// actuator layer differs. In the same run; the ratio of the two is the number to report.
 //
 // Run: build/<preset>/bench/bench_plant --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
+#include "common/units.hpp"
 #include "model/actuator_model.hpp"
 #include "model/robot_model.hpp"
 #include "plant/multibody_world.hpp"
@@ -25,10 +28,12 @@ const model::ActuatorSet& actuators() {
   return a;
 }
 const std::array<double, 6> kHome{0, 0, 20, -30, 10, 0};  // mm, deg
+constexpr std::size_t kSegment = 4000;                    // 2 s, then back to kHome
 
-// A gentle voltage pattern so the drives are working (not stuck) throughout.
+// A gentle 200 Hz voltage pattern that keeps every joint moving and away from its stops.
 void drive(plant::RobotPlant& p, std::size_t k) {
-  const double v = 2.0 * std::sin(1e-3 * static_cast<double>(k));
+  if (k % 10 != 0) return;
+  const double v = 1.5 * std::sin(2e-3 * static_cast<double>(k));
   p.set_voltage(std::array<double, 6>{v, v, -v, v, -v, v});
 }
 
@@ -37,23 +42,18 @@ void plant_loop(benchmark::State& state, const plant::PlantOptions& o) {
   p.reset(kHome);
   std::size_t k = 0;
   for (auto _ : state) {
-    if (k % 10 == 0) drive(p, k);
+    drive(p, k);
     p.step();
-    ++k;
-    if (k % 20000 == 0) p.reset(kHome);
+    if (++k == kSegment) {
+      k = 0;
+      p.reset(kHome);
+    }
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_PlantStepFull(benchmark::State& state) { plant_loop(state, plant::PlantOptions{}); }
 BENCHMARK(BM_PlantStepFull);
-
-void BM_PlantStepNoFriction(benchmark::State& state) {
-  plant::PlantOptions o;
-  o.friction = false;
-  plant_loop(state, o);
-}
-BENCHMARK(BM_PlantStepNoFriction);
 
 void BM_PlantStepExactJointStiction(benchmark::State& state) {
   // The optional constraint-based joint stiction (6 velocity-motor rows, 100 solver iterations).
@@ -64,17 +64,29 @@ void BM_PlantStepExactJointStiction(benchmark::State& state) {
 BENCHMARK(BM_PlantStepExactJointStiction);
 
 void BM_BareMultibodyStep(benchmark::State& state) {
-  plant::MultibodyOptions o;  // limits + colliders, no friction motors, 10 iterations
-  o.gravity = false;  // nothing holds the bare arm: without gravity it stays off its stops (limit rows inactive)
+  // Record the plant's applied joint torques over one segment, then replay them on a bare world.
+  plant::RobotPlant p(rvm1(), actuators(), plant::PlantOptions{});
+  p.reset(kHome);
+  std::vector<std::array<double, kNumJoints>> torques(kSegment);
+  for (std::size_t k = 0; k < kSegment; ++k) {
+    drive(p, k);
+    p.step();
+    for (std::size_t i = 0; i < kNumJoints; ++i) torques[k][i] = p.applied_joint_torque(i);
+  }
+  plant::MultibodyOptions o;  // what RobotPlant uses by default: limits, colliders, 10 iterations
   plant::MultibodyWorld w(rvm1(), o);
-  const std::array<double, 6> q{0, 0, 0.349, -0.524, 0.175, 0}, qd{0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
-  w.set_state(q, qd);
+  std::array<double, kNumJoints> q0{};
+  units::joints_to_si(kHome, q0);
+  const std::array<double, kNumJoints> zero{};
+  w.set_state(q0, zero);
   std::size_t k = 0;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < kNumJoints; ++i) w.add_joint_torque(i, 0.0);
+    for (std::size_t i = 0; i < kNumJoints; ++i) w.add_joint_torque(i, torques[k][i]);
     w.step(5e-4);
-    ++k;
-    if (k % 2000 == 0) w.set_state(q, qd);
+    if (++k == kSegment) {
+      k = 0;
+      w.set_state(q0, zero);
+    }
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

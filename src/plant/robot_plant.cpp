@@ -70,6 +70,7 @@ void RobotPlant::reset(std::span<const double> q0_controller) {
   world_->set_state(q, qd);
   voltage_.fill(0.0);
   external_.fill(0.0);
+  applied_.fill(0.0);
   noise_.fill(0.0);
   rng_.seed(options_.noise_seed);
   time_ = 0.0;
@@ -101,6 +102,7 @@ void RobotPlant::step() {
         tau -= std::tanh(qd / f.smoothing_velocity) * friction_magnitude(f, qd);
     }
     world_->add_joint_torque(i, tau);
+    applied_[i] = tau;
   }
   world_->step(dt);
   ++steps_;

@@ -66,6 +66,9 @@ class RobotPlant {
   double counts_per_unit(std::size_t joint) const;
 
   JointState joint_state(std::size_t joint) const;
+  /// Total force/torque applied at the joint in the last step (transmission + external - joint
+  /// friction when explicit), N or N m.
+  double applied_joint_torque(std::size_t joint) const { return applied_[joint]; }
   MotorState motor_state(std::size_t joint) const;
   /// World frame of a URDF link (index into RobotModel::links).
   Eigen::Isometry3d link_frame(std::size_t link_index) const;
@@ -82,6 +85,7 @@ class RobotPlant {
   std::array<DriveTrain, kNumJoints> drives_;
   std::array<double, kNumJoints> voltage_{};
   std::array<double, kNumJoints> external_{};
+  std::array<double, kNumJoints> applied_{};
   std::array<double, kNumJoints> noise_{};  ///< noise of the current sample, counts (drawn per step)
   std::mt19937_64 rng_;
   double time_ = 0.0;
