@@ -1,5 +1,6 @@
 // The virtual card's robot: the Bullet plant (plant::RobotPlant) with its actuators, friction and
 // motor-shaft encoders, built from the virtual card's configuration.
+#include <algorithm>
 #include <cmath>
 
 #include "common/units.hpp"
@@ -21,14 +22,23 @@ class PlantRobot final : public SimulatedRobot {
       upper_[j] = units::to_controller(kJointKinds[j], spec.upper);
     }
     dt_ = c.physics_dt;
+    watch_current_ = c.alarm_current_limit_time > 0.0;
   }
 
   void set_voltage(const std::array<double, kCardAxes>& volts) override {
     plant_.set_voltage(std::span<const double>(volts.data(), kCardAxes));
   }
   void advance_steps(std::int64_t steps) override {
-    for (std::int64_t i = 0; i < steps; ++i) plant_.step();
+    for (std::int64_t i = 0; i < steps; ++i) {
+      plant_.step();
+      if (!watch_current_) continue;
+      for (std::size_t j = 0; j < kCardAxes; ++j) {
+        limited_run_[j] = plant_.motor_state(j).current_limited ? limited_run_[j] + dt_ : 0.0;
+        longest_limited_ = std::max(longest_limited_, limited_run_[j]);
+      }
+    }
   }
+  double current_limited_seconds() const override { return longest_limited_; }
   double physics_dt() const override { return dt_; }
   double time() const override { return plant_.time(); }
   std::int64_t encoder_count(std::size_t j) const override { return plant_.encoder_count(j); }
@@ -50,6 +60,9 @@ class PlantRobot final : public SimulatedRobot {
   plant::RobotPlant plant_;
   std::array<double, kCardAxes> lower_{}, upper_{};
   double dt_ = 5e-4;
+  bool watch_current_ = false;
+  std::array<double, kCardAxes> limited_run_{};
+  double longest_limited_ = 0.0;
 };
 
 }  // namespace

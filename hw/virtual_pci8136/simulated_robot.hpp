@@ -29,6 +29,9 @@ class SimulatedRobot {
   /// Range ends of joint j in mm / deg (where the end-limit switches sit).
   virtual double range_lower(std::size_t j) const = 0;
   virtual double range_upper(std::size_t j) const = 0;
+  /// Longest time any amplifier has been continuously in current limit up to now, s (what the
+  /// servo amplifier's overload alarm watches). 0 when the robot does not model it.
+  virtual double current_limited_seconds() const { return 0.0; }
 };
 
 }  // namespace armbench::hw

@@ -242,7 +242,9 @@ I32 VirtualCard::input_bits() const {
     if (forced_pel_[a] || q >= robot_->range_upper(a) - config_.limit_margin) bits |= 1 << PCI8136_DI_PEL(a);
     if (forced_mel_[a] || q <= robot_->range_lower(a) + config_.limit_margin) bits |= 1 << PCI8136_DI_MEL(a);
   }
-  if (forced_alarm_) bits |= 1 << PCI8136_DI_ALM;
+  const bool overload = config_.alarm_current_limit_time > 0.0 &&
+                        robot_->current_limited_seconds() >= config_.alarm_current_limit_time;
+  if (forced_alarm_ || overload) bits |= 1 << PCI8136_DI_ALM;
   return bits;
 }
 

@@ -90,6 +90,7 @@ VirtualCardConfig load_virtual_card_config(const std::string& path) {
   root.only_keys({"urdf", "actuators", "physics_dt", "initial_position", "friction", "gravity",
                   "encoder_noise_counts", "cards", "initial_error", "a_initial_error",
                   "p_initial_error", "a_initial_delay", "da_bits", "origin_width", "limit_margin",
+                  "alarm_current_limit_time",
                   "write_log", "faults"});
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
   VirtualCardConfig c;
@@ -112,6 +113,8 @@ VirtualCardConfig load_virtual_card_config(const std::string& path) {
   c.da_bits = integer_in(root, "da_bits", 8, 16, 12);
   if (root.has("origin_width")) c.origin_width = root.non_negative("origin_width");
   if (root.has("limit_margin")) c.limit_margin = root.non_negative("limit_margin");
+  if (root.has("alarm_current_limit_time"))
+    c.alarm_current_limit_time = root.non_negative("alarm_current_limit_time");
   if (root.has("write_log")) c.write_log = resolve(base, root.string("write_log"));
   if (root.has("faults")) {
     for (const YamlNode& f : root.at("faults").items()) c.faults.push_back(parse_fault(f));

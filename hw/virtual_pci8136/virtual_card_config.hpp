@@ -21,6 +21,10 @@
 //                          figure was not found; 12 bit over +-10 V gives 4.88 mV per code)
 //   origin_width           half-width of the origin switch around the D-H zero, mm / deg (default 0.5)
 //   limit_margin           end-limit switches close this far inside the range ends (default 0.5)
+//   alarm_current_limit_time  the amplifier alarm (ALM) latches when an amplifier has been in its
+//                          current limit continuously this long, s (default 0 = off; an overload
+//                          alarm of this kind trips after about a second on typical servo
+//                          amplifiers: an estimate, no RV-M1 amplifier data was found)
 //   write_log              CSV file receiving every D/A write and every fault activation
 //   faults                 list of {kind, t, ...} activated at card time t (s since _8136_Initial):
 //       limit_switch {axis, side: plus|minus}   forces a +EL / -EL input active
@@ -67,6 +71,7 @@ struct VirtualCardConfig {
   int da_bits = 12;
   double origin_width = 0.5;
   double limit_margin = 0.5;
+  double alarm_current_limit_time = 0.0;
   std::string write_log;
   std::vector<FaultInjection> faults;
 };

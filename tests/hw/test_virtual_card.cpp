@@ -31,6 +31,8 @@ struct ScriptedRobot final : SimulatedRobot {
   double joint_position(std::size_t j) const override { return position[j]; }
   double range_lower(std::size_t) const override { return -100.0; }
   double range_upper(std::size_t) const override { return 100.0; }
+  double limited = 0.0;
+  double current_limited_seconds() const override { return limited; }
 };
 
 struct Fixture {
@@ -167,6 +169,26 @@ TEST(VirtualCard, SwitchesFollowTheJointPositions) {
   EXPECT_EQ(bit, 1);
   ASSERT_EQ(f.card->d_input(0, PCI8136_DI_ALM, &bit), ERR_NoError);
   EXPECT_EQ(bit, 0);
+}
+
+TEST(VirtualCard, AmplifierOverloadRaisesTheAlarm) {
+  VirtualCardConfig cfg;
+  cfg.alarm_current_limit_time = 1.0;
+  Fixture f(cfg);
+  f.open();
+  I32 bits = 0;
+  f.robot->limited = 0.6;  // in current limit, but not long enough
+  ASSERT_EQ(f.card->d_input_a(0, &bits), ERR_NoError);
+  EXPECT_EQ(bits & (1 << PCI8136_DI_ALM), 0);
+  f.robot->limited = 1.0;
+  ASSERT_EQ(f.card->d_input_a(0, &bits), ERR_NoError);
+  EXPECT_NE(bits & (1 << PCI8136_DI_ALM), 0);
+  VirtualCardConfig off;  // default: the overload alarm is not modelled
+  Fixture g(off);
+  g.open();
+  g.robot->limited = 100.0;
+  ASSERT_EQ(g.card->d_input_a(0, &bits), ERR_NoError);
+  EXPECT_EQ(bits & (1 << PCI8136_DI_ALM), 0);
 }
 
 TEST(VirtualCard, AdvancesTheRobotByTheWallClock) {
