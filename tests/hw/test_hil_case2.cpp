@@ -20,6 +20,8 @@
 // mm, RMS 0.7135 vs 0.7139 mm). A different controller (FLC, simulator) is far outside it.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 
 #include "experiment/metrics.hpp"
@@ -43,7 +45,8 @@ struct Runs {
 const Runs& runs() {
   static Runs r = [] {
     Runs out;
-    out.root = scratch("hil_case2");
+    // One directory per test process: ctest -j runs the tests of this file in parallel.
+    out.root = scratch("hil_case2_" + std::to_string(getpid()));
     const std::string quiet = " --quiet --no-render --jobs 1";
     const fs::path o = out.root / "output.txt";
     int code = run_command("", std::string("'") + ARMBENCH_EXE + "' run '" ARMBENCH_SOURCE_DIR
