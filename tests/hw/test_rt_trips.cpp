@@ -146,6 +146,17 @@ TEST(RtTrips, EncoderJump) {
   expect_safe_stop(r, "fault:encoder_jump", true);
 }
 
+TEST(RtTrips, ACounterWrapIsNotAJump) {
+  // A change of exactly 2^32 counts leaves the 32-bit counter where it was: the seam's unwrapping
+  // sees no motion, so the run completes (the same jump plus 20000 counts is the trip above).
+  const RtRun r = run_rt("wrap", "faults: [{kind: encoder_jump, t: 0.3, axis: 1, counts: 4294967296}]\n",
+                         case2_args(scratch("wrap_out") / "out", 1.0));
+  EXPECT_EQ(r.code, kExitOk) << r.output;
+  bool seen = false;
+  for (const LogEntry& e : r.log) seen = seen || e.event == "fault:encoder_jump";
+  EXPECT_TRUE(seen) << "the injected wrap never became active";
+}
+
 TEST(RtTrips, StuckOutputCausesTrackingErrorTrip) {
   // J6's amplifier input stuck at +8 V: the wrist roll runs away until the tracking error trips.
   const RtRun r = run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n",
