@@ -12,10 +12,10 @@
 namespace armbench::render {
 
 struct Camera {
-  Eigen::Vector3d eye{1.55, -1.75, 1.05};
-  Eigen::Vector3d target{0.30, -0.18, 0.28};
+  Eigen::Vector3d eye{-0.55, -1.75, 0.95};
+  Eigen::Vector3d target{0.32, -0.18, 0.24};
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  double fov_y_deg = 35.0;
+  double fov_y_deg = 36.0;
   double near_m = 0.05;
   double far_m = 20.0;
 
@@ -27,9 +27,10 @@ struct Camera {
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& world, int width, int height) const;
 };
 
-/// The documented default view: from the front-right, above, looking at the robot and the
-/// whole 1 m slide rail (x 0.3 +- 0.5 m at q1 = +-500 mm); the robot's working side (y < 0)
-/// faces the camera.
+/// The documented default view: from the front-left (x -0.55, y -1.75, z 0.95 m), above,
+/// looking at (0.32, -0.18, 0.24) m with a 36 deg vertical field of view. The whole 1.4 m rail
+/// (base_link, x -0.4..1.0 m) is in the picture, and the arm, which reaches toward -y and +x
+/// from the waist in Cases 2 and 3, is seen side-on with the Case 3 square beyond the hand.
 Camera default_robot_camera();
 
 /// A view square-on to the vertical plane y = plane_y (the Case 3 square), looking along +y

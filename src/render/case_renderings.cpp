@@ -101,8 +101,8 @@ Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, co
   scene.floor.z = -0.05;  // the rail's underside in models/rvm1_slide.urdf (base_link box, 50 mm)
   robot.append_to(scene, robot.link_frames(options.pose_from_reference ? run.q_ref[k] : run.q_meas[k]));
   const ToolPaths paths = tool_paths(robot, run);
-  Polyline desired{paths.desired, kDesiredRgb, 1.5f, false};
-  Polyline actual{{paths.actual.begin(), paths.actual.begin() + static_cast<std::ptrdiff_t>(k) + 1}, kActualRgb, 2.5f, false};
+  Polyline desired{paths.desired, kDesiredRgb, 1.5f, false, false};
+  Polyline actual{{paths.actual.begin(), paths.actual.begin() + static_cast<std::ptrdiff_t>(k) + 1}, kActualRgb, 2.5f, false, true};
   scene.lines.push_back(std::move(desired));
   scene.lines.push_back(std::move(actual));
   Image image = renderer.render(scene, options.camera);

@@ -99,12 +99,14 @@ void draw_lines(const Scene& scene, int supersample) {
   for (const Polyline& line : scene.lines) {
     if (line.points.size() < 2) continue;
     if (line.on_top) glDisable(GL_DEPTH_TEST);
+    if (line.pull_forward) glDepthRange(0.0, 0.9995);  // a small constant bias toward the camera
     glLineWidth(line.width_px * static_cast<float>(supersample));
     glColor3f(line.rgb.x(), line.rgb.y(), line.rgb.z());
     glBegin(GL_LINE_STRIP);
     for (const Eigen::Vector3d& p : line.points) glVertex3d(p.x(), p.y(), p.z());
     glEnd();
     if (line.on_top) glEnable(GL_DEPTH_TEST);
+    if (line.pull_forward) glDepthRange(0.0, 1.0);
   }
 }
 

@@ -23,6 +23,7 @@ struct Polyline {
   Eigen::Vector3f rgb{0.0f, 0.0f, 0.0f};
   float width_px = 2.0f;
   bool on_top = false;  ///< drawn without depth test (never hidden by the robot)
+  bool pull_forward = false;  ///< wins depth ties against coincident lines (actual over desired path)
 };
 
 struct FloorGrid {

@@ -2,6 +2,7 @@
 // the camera land on robot pixels, the image is not blank, and rendering is deterministic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "model/robot_model.hpp"
@@ -80,8 +81,11 @@ TEST(RenderPose, JointOriginsProjectOntoRobotPixels) {
     EXPECT_NE(with_robot.pixel(x, y), empty.pixel(x, y))
         << "joint origin " << i << " at pixel " << x << "," << y << " shows the background, not the robot";
   }
-  // Control: a point 0.4 m above the tool, in free space, shows the background in both images.
-  const Eigen::Vector3d free_space = robot.tool_point(frames) + Eigen::Vector3d(0, 0, 0.4);
+  // Control: a point in free space 0.2 m above the highest joint origin shows the background in
+  // both images.
+  double top = 0.0;
+  for (const auto& p : points) top = std::max(top, p.z());
+  const Eigen::Vector3d free_space(points[2].x(), points[2].y(), top + 0.2);
   const auto px = cam.project(free_space, kW, kH);
   ASSERT_TRUE(px.has_value());
   const int x = static_cast<int>(px->x()), y = static_cast<int>(px->y());
