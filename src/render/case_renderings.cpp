@@ -46,9 +46,15 @@ ToolPaths tool_paths(const RobotDrawing& robot, const RunTimeseries& run) {
 
 int caption_scale(const Image& image) { return std::max(1, image.height / 240); }
 
+/// Text on a white box, so it stays legible over lines and the robot.
+void label(Image& image, int x, int y, const std::string& text, int s, Rgb colour) {
+  image.fill_rect(x - s, y - s, x + text_width(text, s), y + 8 * s, {255, 255, 255});
+  draw_text(image, x, y, text, s, colour);
+}
+
 void caption(Image& image, const std::string& text) {
   const int s = caption_scale(image);
-  draw_text(image, 4 * s, 4 * s, text, s, kCaptionRgb);
+  label(image, 4 * s, 4 * s, text, s, kCaptionRgb);
 }
 
 std::string format(const char* fmt, double v) {
@@ -155,7 +161,7 @@ std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_d
 
   Camera cam;
   cam.fov_y_deg = 20.0;
-  const double view_half = half_extent * 1.45;
+  const double view_half = half_extent * 1.75;  // room for the magnified deviation and the labels
   const double distance = view_half / std::tan(cam.fov_y_deg * 3.14159265358979323846 / 360.0);
   cam.target = centre;
   cam.eye = centre + normal * distance;
@@ -199,15 +205,16 @@ std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_d
   const int s = caption_scale(image);
   const int line_h = 9 * s;
   int y = 4 * s;
-  draw_text(image, 4 * s, y, "DESIRED PATH (BLACK) AND ACTUAL TOOL PATHS", s, kCaptionRgb);
+  label(image, 4 * s, y, "DESIRED PATH (BLACK) AND ACTUAL TOOL PATHS", s, kCaptionRgb);
   y += line_h;
-  draw_text(image, 4 * s, y, "DEVIATION MAGNIFIED " + format("%g", m) + "X, GRID 10 MM", s, kCaptionRgb);
+  label(image, 4 * s, y, "DEVIATION MAGNIFIED " + format("%g", m) + "X, GRID 10 MM", s, kCaptionRgb);
   for (std::size_t e = 0; e < legend.size(); ++e) {
     const Eigen::Vector3f c = colours[e % 5];
     const Rgb rgb{static_cast<std::uint8_t>(c.x() * 255), static_cast<std::uint8_t>(c.y() * 255), static_cast<std::uint8_t>(c.z() * 255)};
     const int ly = image.height - static_cast<int>(legend.size() - e) * line_h - 2 * s;
+    image.fill_rect(3 * s, ly - s, 15 * s, ly + 8 * s, {255, 255, 255});
     image.fill_rect(4 * s, ly + 2 * s, 12 * s, ly + 5 * s, rgb);
-    draw_text(image, 15 * s, ly, legend[e], s, rgb);
+    label(image, 15 * s, ly, legend[e], s, rgb);
   }
   const std::filesystem::path file = out_dir / "square_paths.png";
   write_png(image, file);
