@@ -22,7 +22,13 @@ trajectory:
   interpolation: joint_cubic   # IK of both points, rest-to-rest cubic per joint (README.md)
 initial_state_from: case1      # <results>/case1/learned_<controller>.txt
 cycles: 1
-parameters: {}
+# Our reading of eq. (15) with Table 2 (experiments/README.md, "The error-change reading"):
+# ec enters the fuzzy universe as a rate, ec/T, so beta^2/beta^1 is an integral time in seconds
+# (J3: 16 ms, J2: 50 ms, J4/J5: 0.2 s). Read per sample, the same table is a PI whose integral
+# time is a fraction of one sample, and every fuzzy controller limit-cycles (committed numbers in
+# results/README.md). Set error_change_per_second: false for the literal reading.
+parameters:
+  flc: {error_change_per_second: true}
 controllers:
   flc: {}
   pid: {}
