@@ -28,3 +28,9 @@ if(TARGET armbench)
   set_tests_properties(cli_model_rejects_malformed PROPERTIES
     PASS_REGULAR_EXPRESSION "malformed.urdf: field 'robot'.*malformed URDF.*EXIT_NONZERO")
 endif()
+
+# The committed URDF passes urdfdom's own checker (liburdfdom-tools, installed by scripts/setup).
+find_program(CHECK_URDF check_urdf REQUIRED)
+add_test(NAME model_urdf_passes_check_urdf COMMAND ${CHECK_URDF} ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
+set_tests_properties(model_urdf_passes_check_urdf PROPERTIES
+  PASS_REGULAR_EXPRESSION "Successfully Parsed XML" FAIL_REGULAR_EXPRESSION "Error|error")
