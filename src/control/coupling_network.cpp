@@ -164,39 +164,17 @@ void CouplingNetwork::set_parameters(std::span<const double> theta) {
   for (std::size_t k = 0; k < theta.size(); ++k) theta_[static_cast<Eigen::Index>(k)] = theta[k];
 }
 
-Eigen::MatrixXd CouplingNetwork::output_jacobian(std::span<const double> x) {
-  evaluate(x);
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), theta_.size());
-  for (std::size_t j = 0; j < n_; ++j) {
-    double y[kMaxNetworkOutputs] = {};
-    y[j] = 1.0;
-    Eigen::VectorXd row(theta_.size());
-    apply_transpose(1.0, y, row.data());
-    G.row(static_cast<Eigen::Index>(j)) = row.transpose();
-  }
-  return G;
-}
+Eigen::MatrixXd CouplingNetwork::output_jacobian(std::span<const double> x) { return dense_output_jacobian(*this, x); }
 
 void CouplingNetwork::save(std::ostream& out) const {
-  const double sizes[3] = {static_cast<double>(m_), static_cast<double>(H_), static_cast<double>(n_)};
-  write_section(out, "coupling_sizes", sizes);
-  const double mu[1] = {mu_};
-  write_section(out, "coupling_mu", mu);
-  write_section(out, "coupling_theta", parameters());
+  write_network_state(out, "coupling", {m_, H_, n_}, mu_, parameters());
 }
 
 void CouplingNetwork::load(std::istream& in) {
-  double sizes[3];
-  read_section(in, "coupling_sizes", sizes);
-  if (sizes[0] != static_cast<double>(m_) || sizes[1] != static_cast<double>(H_) || sizes[2] != static_cast<double>(n_))
-    throw std::runtime_error("learned state: coupling network sizes differ from this network's");
-  double mu[1];
-  read_section(in, "coupling_mu", mu);
-  if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: coupling_mu must be positive");
   Eigen::VectorXd theta(theta_.size());
-  read_section(in, "coupling_theta", std::span<double>(theta.data(), num_parameters()));
+  const double mu = read_network_state(in, "coupling", {m_, H_, n_}, std::span<double>(theta.data(), num_parameters()));
   set_parameters(std::span<const double>(theta.data(), num_parameters()));
-  mu_ = mu[0];
+  mu_ = mu;
 }
 
 }  // namespace armbench::control

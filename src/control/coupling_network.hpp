@@ -47,10 +47,11 @@ class CouplingNetwork {
   bool propose(double gain, const SmallVector& y) noexcept;
   bool evaluate_candidate(std::span<double> u_candidate) const noexcept;
   void accept_candidate() noexcept { theta_.swap(candidate_); }
+  /// dtheta = gain * G^T y at the last evaluate() input (the structured product; no G is formed).
+  void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
 
  private:
   void forward(const double* p, double* a, double* u_out) const noexcept;
-  void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
 
   std::size_t m_, H_, n_;
   HfncParams params_;

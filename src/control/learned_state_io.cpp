@@ -52,4 +52,33 @@ void expect_token(std::istream& in, std::string_view token) {
     throw std::runtime_error("learned state: expected '" + std::string(token) + "', got '" + word + "'");
 }
 
+void write_network_state(std::ostream& out, std::string_view prefix, const std::array<std::size_t, 3>& sizes,
+                         double mu, std::span<const double> theta) {
+  const std::string p(prefix);
+  const double size_values[3] = {static_cast<double>(sizes[0]), static_cast<double>(sizes[1]),
+                                 static_cast<double>(sizes[2])};
+  write_section(out, p + "_sizes", size_values);
+  const double mu_value[1] = {mu};
+  write_section(out, p + "_mu", mu_value);
+  write_section(out, p + "_theta", theta);
+}
+
+double read_network_state(std::istream& in, std::string_view prefix, const std::array<std::size_t, 3>& sizes,
+                          std::span<double> theta) {
+  const std::string p(prefix);
+  double found[3];
+  read_section(in, p + "_sizes", found);
+  if (found[0] != static_cast<double>(sizes[0]) || found[1] != static_cast<double>(sizes[1]) ||
+      found[2] != static_cast<double>(sizes[2]))
+    throw std::runtime_error("learned state: " + p + " sizes " + std::to_string(found[0]) + "-" +
+                             std::to_string(found[1]) + "-" + std::to_string(found[2]) +
+                             " differ from this network's " + std::to_string(sizes[0]) + "-" +
+                             std::to_string(sizes[1]) + "-" + std::to_string(sizes[2]));
+  double mu[1];
+  read_section(in, p + "_mu", mu);
+  if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: " + p + "_mu must be positive");
+  read_section(in, p + "_theta", theta);
+  return mu[0];
+}
+
 }  // namespace armbench::control

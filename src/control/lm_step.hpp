@@ -114,4 +114,22 @@ LmOutcome lm_online_step(Net& net, std::span<const double> e, double& mu, const 
   return out;
 }
 
+/// Dense G = du/dtheta (outputs x parameters) of a network at input x, built row by row from its
+/// structured product G^T y (y = unit vectors). Allocates: for tests and benchmarks only.
+template <class Net>
+Eigen::MatrixXd dense_output_jacobian(Net& net, std::span<const double> x) {
+  net.evaluate(x);
+  const auto n = static_cast<Eigen::Index>(net.num_outputs());
+  const auto P = static_cast<Eigen::Index>(net.num_parameters());
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, P);
+  Eigen::VectorXd row(P);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double y[kMaxNetworkOutputs] = {};
+    y[j] = 1.0;
+    net.apply_transpose(1.0, y, row.data());
+    G.row(j) = row.transpose();
+  }
+  return G;
+}
+
 }  // namespace armbench::control

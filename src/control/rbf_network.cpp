@@ -184,41 +184,17 @@ void RbfNetwork::set_parameters(std::span<const double> theta) {
     theta_[static_cast<Eigen::Index>(k)] = k >= width_begin ? std::max(theta[k], params_.min_width) : theta[k];
 }
 
-Eigen::MatrixXd RbfNetwork::output_jacobian(std::span<const double> x) {
-  evaluate(x);
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), theta_.size());
-  for (std::size_t j = 0; j < n_; ++j) {
-    double y[kMaxNetworkOutputs] = {};
-    y[j] = 1.0;
-    Eigen::VectorXd row(theta_.size());
-    apply_transpose(1.0, y, row.data());  // row j of G is G^T e_j
-    G.row(static_cast<Eigen::Index>(j)) = row.transpose();
-  }
-  return G;
-}
+Eigen::MatrixXd RbfNetwork::output_jacobian(std::span<const double> x) { return dense_output_jacobian(*this, x); }
 
 void RbfNetwork::save(std::ostream& out) const {
-  const double sizes[3] = {static_cast<double>(m_), static_cast<double>(s_), static_cast<double>(n_)};
-  write_section(out, "rbfn_sizes", sizes);
-  const double mu[1] = {mu_};
-  write_section(out, "rbfn_mu", mu);
-  write_section(out, "rbfn_theta", parameters());
+  write_network_state(out, "rbfn", {m_, s_, n_}, mu_, parameters());
 }
 
 void RbfNetwork::load(std::istream& in) {
-  double sizes[3];
-  read_section(in, "rbfn_sizes", sizes);
-  if (sizes[0] != static_cast<double>(m_) || sizes[1] != static_cast<double>(s_) || sizes[2] != static_cast<double>(n_))
-    throw std::runtime_error("learned state: rbfn sizes " + std::to_string(sizes[0]) + "-" + std::to_string(sizes[1]) +
-                             "-" + std::to_string(sizes[2]) + " differ from this network's " + std::to_string(m_) +
-                             "-" + std::to_string(s_) + "-" + std::to_string(n_));
-  double mu[1];
-  read_section(in, "rbfn_mu", mu);
-  if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: rbfn_mu must be positive");
   Eigen::VectorXd theta(theta_.size());
-  read_section(in, "rbfn_theta", std::span<double>(theta.data(), num_parameters()));
+  const double mu = read_network_state(in, "rbfn", {m_, s_, n_}, std::span<double>(theta.data(), num_parameters()));
   set_parameters(std::span<const double>(theta.data(), num_parameters()));
-  mu_ = mu[0];
+  mu_ = mu;
 }
 
 }  // namespace armbench::control

@@ -67,11 +67,12 @@ class RbfNetwork {
   bool propose(double gain, const SmallVector& y) noexcept;
   bool evaluate_candidate(std::span<double> u_candidate) const noexcept;
   void accept_candidate() noexcept { theta_.swap(candidate_); }
+  /// dtheta = gain * G^T y at the last evaluate() input (the structured product; no G is formed).
+  void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
 
  private:
   // Forward pass with parameters p at input x_; writes h, d2, O, u (u_out) and optionally s.
   void forward(const double* p, double* h, double* d2, double* O, double* u_out) const noexcept;
-  void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
 
   std::size_t m_, s_, n_;
   RbfnParams params_;

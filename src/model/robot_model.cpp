@@ -101,16 +101,6 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
                       "principal moments break the triangle inequality (I1 + I2 >= I3): not a rigid body");
 }
 
-Eigen::Isometry3d joint_motion(const JointSpec& j, double q) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  if (j.fixed) return m;
-  if (j.kind == JointKind::Prismatic)
-    m.translation() = j.axis * q;
-  else
-    m.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-  return m;
-}
-
 }  // namespace
 
 double RobotModel::total_mass() const {
@@ -265,6 +255,16 @@ RobotModel load_urdf(const std::string& path) {
                         "a link moved by a joint must have a positive mass");
   }
   return model;
+}
+
+Eigen::Isometry3d joint_motion(const JointSpec& j, double q) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (j.fixed) return m;
+  if (j.kind == JointKind::Prismatic)
+    m.translation() = j.axis * q;
+  else
+    m.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+  return m;
 }
 
 std::vector<Eigen::Isometry3d> link_frames(const RobotModel& model, const std::array<double, kNumJoints>& q) {

@@ -69,6 +69,10 @@ inline constexpr std::array<std::string_view, kNumJoints> kActuatedJointNames = 
 /// inertia that is not positive definite or breaks the triangle inequality are ConfigErrors.
 RobotModel load_urdf(const std::string& path);
 
+/// The motion a joint adds between its origin frame and its child link frame at position q
+/// (m along the axis for a prismatic joint, rad about it for a revolute one; identity if fixed).
+Eigen::Isometry3d joint_motion(const JointSpec& joint, double q);
+
 /// World transforms of every link frame (URDF link frames, not COM frames) at joint positions
 /// q (SI: m, rad; J1..J6). Pure kinematics of the URDF tree, used by tests and the renderer.
 std::vector<Eigen::Isometry3d> link_frames(const RobotModel& model, const std::array<double, kNumJoints>& q);

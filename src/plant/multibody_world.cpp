@@ -22,16 +22,6 @@ btQuaternion bt_rot(const Eigen::Matrix3d& r) {
 }
 btTransform bt(const Eigen::Isometry3d& t) { return btTransform(bt_rot(t.linear()), bt(t.translation())); }
 
-Eigen::Isometry3d joint_motion(const model::JointSpec& j, double q) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  if (j.fixed) return m;
-  if (j.kind == JointKind::Prismatic)
-    m.translation() = j.axis * q;
-  else
-    m.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-  return m;
-}
-
 // Mass properties of one Bullet body: its own link plus every link merged into it.
 struct BodyMass {
   double mass = 0.0;
@@ -93,7 +83,7 @@ MultibodyWorld::MultibodyWorld(const model::RobotModel& model, const MultibodyOp
     } else {
       body_of_link[li] = body_of_link[j.parent_link_index];
       placement_[li].body_to_link =
-          placement_[j.parent_link_index].body_to_link * j.origin * joint_motion(j, joint_value(ji));
+          placement_[j.parent_link_index].body_to_link * j.origin * model::joint_motion(j, joint_value(ji));
     }
     placement_[li].bullet_link = body_of_link[li] - 1;
   }
