@@ -32,6 +32,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = root.add_subcommand(
       "reproduce", "Run the paper's Cases 1-3 (2 and 3 from Case 1's learned state) and compare with the paper");
+  cmd->footer(armbench::app::kExitCodeFooter);
   cmd->add_option("--out", a->out, "results directory (default results)");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
   cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
@@ -70,6 +71,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
       std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
                 << " (" << c.numbers << ")\n";
     }
+    int render_status = 0;  // a failed rendering keeps every number but is not a success
 #ifdef ARMBENCH_HAVE_RENDER
     if (!a->no_render) {
       for (const auto& c : r.cases) {
@@ -77,9 +79,11 @@ std::function<int()> setup_reproduce(CLI::App& root) {
           const auto model = model::load_urdf(
               experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
           render::RenderOptions ro;
+        ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
           render::write_case_renderings(model, c.dir, ro);
         } catch (const std::exception& e) {
-          std::cerr << "armbench: warning: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+          std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+          render_status = armbench::app::kExitRenderFailed;
         }
       }
     }
@@ -96,10 +100,10 @@ std::function<int()> setup_reproduce(CLI::App& root) {
         failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
       if (failed > 0) {
         std::cout << "regression: " << failed << " bound(s) exceeded\n";
-        return 3;
+        return armbench::app::kExitThresholdExceeded;
       }
     }
-    return 0;
+    return render_status;
   };
 }
 

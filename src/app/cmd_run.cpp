@@ -30,6 +30,7 @@ struct RunArgs {
 std::function<int()> setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
+  cmd->footer(armbench::app::kExitCodeFooter);
   cmd->add_option("case", args->case_file, "case YAML, e.g. experiments/case1.yaml")->required();
   cmd->add_option("--out", args->out, "results directory (replaced only when the run succeeds)")->required();
   cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
@@ -61,21 +62,24 @@ std::function<int()> setup_run(CLI::App& root) {
                 << " s in " << r.wall_time_s << " s wall (real-time factor "
                 << (r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0) << ")\n";
     }
+    int render_status = 0;  // a failed rendering keeps every number but is not a success
 #ifdef ARMBENCH_HAVE_RENDER
     if (!args->no_render) {
       try {
         render::RenderOptions ro;
+        ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
         const auto model = model::load_urdf(experiment::load_case(args->case_file).urdf.string());
         render::write_case_renderings(model, r.dir, ro);
       } catch (const std::exception& e) {
-        std::cerr << "armbench: warning: rendering failed (numbers kept): " << e.what() << "\n";
+        std::cerr << "armbench: error: rendering failed (numbers kept): " << e.what() << "\n";
+        render_status = armbench::app::kExitRenderFailed;
       }
     }
 #endif
     if (thresholds) {
-      return experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0 ? 3 : 0;
+      if (experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0) return armbench::app::kExitThresholdExceeded;
     }
-    return 0;
+    return render_status;
   };
 }
 

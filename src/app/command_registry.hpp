@@ -9,6 +9,14 @@
 
 namespace armbench::app {
 
+// Exit codes of the armbench program: 0 success; 1 usage error or unreachable target; 2 any other
+// error (bad input names file, field and value); 3 a regression threshold was exceeded (run,
+// reproduce); 4 rendering failed after every number was written (run, reproduce).
+inline constexpr int kExitThresholdExceeded = 3;
+inline constexpr int kExitRenderFailed = 4;
+inline constexpr const char* kExitCodeFooter =
+    "Exit codes: 0 ok, 1 usage, 2 error, 3 threshold exceeded, 4 rendering failed (numbers kept).";
+
 /// Adds a subcommand to `root` and returns the function that runs it (exit code) once parsed.
 using CommandSetup = std::function<std::function<int()>(CLI::App& root)>;
 

@@ -225,7 +225,17 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
                                           const RenderOptions& options) {
   CaseRenderingReport report;
   const std::filesystem::path out_dir = options.out_dir.empty() ? case_dir : options.out_dir;
-  const std::filesystem::path csv = timeseries_path(case_dir, options.controller, options.cycle);
+  std::string controller = options.controller;
+  if (controller.empty()) {
+    controller = "sfrbfnc";
+    for (const char* candidate : {"sfrbfnc", "sofc", "hfnc", "flc", "pid"}) {
+      if (!recorded_cycles(case_dir, candidate).empty()) {
+        controller = candidate;
+        break;
+      }
+    }
+  }
+  const std::filesystem::path csv = timeseries_path(case_dir, controller, options.cycle);
   const RunTimeseries run = read_run_timeseries(csv);
   ensure_dir(out_dir);
   const RobotDrawing robot(model);
@@ -234,7 +244,7 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
                                     : std::filesystem::absolute(case_dir).lexically_normal().filename().string();
   std::string cycle_text = csv.stem().string();
   cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
-  const std::string label = case_name + "  " + options.controller + "  CYCLE " + cycle_text;
+  const std::string label = case_name + "  " + controller + "  CYCLE " + cycle_text;
 
   if (options.stills) {
     GlSceneRenderer still_renderer(options.surface_factory, options.width, options.height, options.still_supersample);
@@ -280,7 +290,11 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
 
   const bool tool_figure = options.tool_path_figure == RenderOptions::Toggle::On ||
                            (options.tool_path_figure == RenderOptions::Toggle::Auto && case_name == "case3" && run.has_tool);
-  if (tool_figure) report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
+  // In Auto mode the comparison figure needs at least one of the compared controllers' runs.
+  bool have_compared = false;
+  for (const std::string& c : options.path_controllers) have_compared = have_compared || !recorded_cycles(case_dir, c).empty();
+  const bool wanted = options.tool_path_figure == RenderOptions::Toggle::On || have_compared;
+  if (tool_figure && wanted) report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
   return report;
 }
 

@@ -34,7 +34,9 @@ struct RenderOptions {
   int width = 640;
   int height = 480;
   int still_supersample = 2;              ///< anti-aliasing of the stills (frames use 1)
-  std::string controller = "sfrbfnc";     ///< whose run the stills and frames show
+  /// Whose run the stills and frames show; empty: the first of sfrbfnc, sofc, hfnc, flc, pid
+  /// that the directory holds (so a run of any subset of controllers gets its pictures).
+  std::string controller = "sfrbfnc";
   std::optional<int> cycle;               ///< nullopt: the last recorded cycle
   bool pose_from_reference = false;       ///< draw J<i>_ref instead of the measured J<i>_meas
   bool stills = true;
