@@ -158,7 +158,8 @@ ReferenceTable make_reference(const CaseConfig& cfg, const kinematics::JointLimi
       }
     }
   } catch (const kinematics::UnreachableError& e) {
-    throw trajectory_node(cfg, nullptr).error(std::string("unreachable: ") + e.what());
+    // The message already reads "unreachable: tool target (...) mm: <condition>".
+    throw trajectory_node(cfg, nullptr).error(e.what());
   } catch (const trajectory::TrajectoryError& e) {
     throw trajectory_node(cfg, nullptr).error(std::string("invalid trajectory: ") + e.what());
   }
