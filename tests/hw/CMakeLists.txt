@@ -35,14 +35,15 @@ add_executable(test_hw_trips test_rt_trips.cpp)
 target_link_libraries(test_hw_trips PRIVATE GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_hw_trips PRIVATE ${_hw_defs})
 add_dependencies(test_hw_trips armbench-rt)
-gtest_discover_tests(test_hw_trips DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 60)
+gtest_discover_tests(test_hw_trips DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 60 RUN_SERIAL TRUE)
 
 if(TARGET armbench AND TARGET armbench_case)
   add_executable(test_hw_hil test_hil_case2.cpp)
   target_link_libraries(test_hw_hil PRIVATE armbench_case GTest::gtest_main armbench_warnings)
   target_compile_definitions(test_hw_hil PRIVATE ${_hw_defs} ARMBENCH_EXE="$<TARGET_FILE:armbench>")
   add_dependencies(test_hw_hil armbench-rt armbench)
-  gtest_discover_tests(test_hw_hil DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300)
+  # RUN_SERIAL: a real-time run shares the two cores with nothing else of the suite.
+  gtest_discover_tests(test_hw_hil DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The package: built by cpack from this build tree, extracted by scripts/flash into a scratch root.

@@ -23,6 +23,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
 #include "experiment/metrics.hpp"
 #include "hil_support.hpp"
@@ -66,8 +68,20 @@ const Runs& runs() {
                                           << "actuators: " ARMBENCH_SOURCE_DIR "/models/rvm1_slide.actuators.yaml\n"
                                           << "initial_position: " << kCase2Start << "\n";
     const std::string env = "ARMBENCH_VPCI8136_CONFIG='" + (out.root / "card.yaml").string() + "'";
-    const std::string rt = std::string("'") + ARMBENCH_RT_EXE + "' --config '" ARMBENCH_SOURCE_DIR
-                           "/hw/config/rt.yaml' '" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller " + kController;
+    // The shipped rt.yaml, except the overrun watchdog: this shared machine has no RT kernel and
+    // stalls for tens of milliseconds now and then (hw/README.md), which would trip the shipped
+    // 5-overrun watchdog and end the comparison early. The watchdog has its own trip test.
+    {
+      std::ifstream in(ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml");
+      std::ofstream cfg(out.root / "rt_hil.yaml");
+      for (std::string line; std::getline(in, line);) {
+        if (line.rfind("max_consecutive_overruns:", 0) == 0) line = "max_consecutive_overruns: 100";
+        if (line.rfind("actuators: ../../models/", 0) == 0) line = "actuators: " ARMBENCH_SOURCE_DIR "/models/" + line.substr(24);
+        cfg << line << "\n";
+      }
+    }
+    const std::string rt = std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (out.root / "rt_hil.yaml").string() +
+                           "' '" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller " + kController;
     // The same learned-state lookup as the simulator: case1/ next to the output directory.
     code = run_command(env, rt + " --out '" + (out.root / "case2_hil").string() + "'", o);
     out.log += "case2 hil: exit " + std::to_string(code) + "\n" + slurp(o);
