@@ -16,7 +16,7 @@ endif()
 option(ARMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMBENCH_BUILD_BENCH "Build the Google Benchmark targets" ON)
-option(ARMBENCH_BUILD_SIM "Build the simulator, experiment runner and renderer (off for a lean hardware-only build)" ON)
+option(ARMBENCH_BUILD_RENDER "Build the OSMesa renderer (OFF for a build without OSMesa, e.g. on the controller PC)" ON)
 option(ARMBENCH_BUILD_HW "Build the hardware target armbench-rt" ON)
 set(ARMBENCH_PCI8136_LIB "" CACHE FILEPATH "Vendor PCI-8136 library; empty links the virtual PCI-8136")
 

@@ -1,7 +1,7 @@
 # armbench_render: off-screen pictures of the robot (OSMesa behind the RenderSurface interface,
 # libpng), the per-case stills / frame sequence / MP4 and the Case 3 tool-path figure.
 # Link -lOSMesa only, never -lGL (REFERENCE section 5: adding libGL breaks glGetString).
-if(DEFINED ARMBENCH_BUILD_SIM AND NOT ARMBENCH_BUILD_SIM)
+if(NOT ARMBENCH_BUILD_RENDER)
   return()
 endif()
 if(NOT TARGET armbench_model)
