@@ -36,6 +36,19 @@ void per_joint(const std::string& field, const std::vector<double>& v, std::size
   for (std::size_t i = 0; i < v.size(); ++i) check(field + "[" + std::to_string(i) + "]", v[i]);
 }
 
+// The LM damping settings RbfnParams and HfncParams share (section 3.2: mu_0, eta, bounds, retries).
+template <class Params>
+void validate_lm_damping(const std::string& prefix, const Params& p) {
+  positive(prefix + ".mu_initial", p.mu_initial);
+  if (!(std::isfinite(p.eta) && p.eta > 1.0)) fail(prefix + ".eta", "must be > 1", p.eta);
+  positive(prefix + ".mu_min", p.mu_min);
+  positive(prefix + ".mu_max", p.mu_max);
+  if (!(p.mu_min <= p.mu_initial && p.mu_initial <= p.mu_max))
+    fail(prefix + ".mu_initial", "must lie in [mu_min, mu_max]", p.mu_initial);
+  if (p.max_tries == 0 || p.max_tries > 100)
+    fail(prefix + ".max_tries", "must be 1..100", static_cast<double>(p.max_tries));
+}
+
 }  // namespace
 
 void validate(const ControllerConfig& cfg) {
@@ -97,13 +110,7 @@ void validate(const ControllerConfig& cfg) {
       }
     }
     positive("rbfn.output_bound", r.output_bound);
-    positive("rbfn.mu_initial", r.mu_initial);
-    if (!(std::isfinite(r.eta) && r.eta > 1.0)) fail("rbfn.eta", "must be > 1", r.eta);
-    positive("rbfn.mu_min", r.mu_min);
-    positive("rbfn.mu_max", r.mu_max);
-    if (!(r.mu_min <= r.mu_initial && r.mu_initial <= r.mu_max))
-      fail("rbfn.mu_initial", "must lie in [mu_min, mu_max]", r.mu_initial);
-    if (r.max_tries == 0 || r.max_tries > 100) fail("rbfn.max_tries", "must be 1..100", static_cast<double>(r.max_tries));
+    validate_lm_damping("rbfn", r);
     positive("rbfn.min_width", r.min_width);
     positive("rbfn.forward_gain", r.forward_gain);
   }
@@ -114,13 +121,7 @@ void validate(const ControllerConfig& cfg) {
     non_negative("hfnc.initial_weight_scale", h.initial_weight_scale);
     positive("hfnc.output_bound", h.output_bound);
     non_negative("hfnc.learning_rate", h.learning_rate);
-    positive("hfnc.mu_initial", h.mu_initial);
-    if (!(std::isfinite(h.eta) && h.eta > 1.0)) fail("hfnc.eta", "must be > 1", h.eta);
-    positive("hfnc.mu_min", h.mu_min);
-    positive("hfnc.mu_max", h.mu_max);
-    if (!(h.mu_min <= h.mu_initial && h.mu_initial <= h.mu_max))
-      fail("hfnc.mu_initial", "must lie in [mu_min, mu_max]", h.mu_initial);
-    if (h.max_tries == 0 || h.max_tries > 100) fail("hfnc.max_tries", "must be 1..100", static_cast<double>(h.max_tries));
+    validate_lm_damping("hfnc", h);
     positive("hfnc.forward_gain", h.forward_gain);
   }
 }
