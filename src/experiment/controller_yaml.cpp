@@ -35,6 +35,16 @@ void set_bool(const YamlNode& block, std::string_view key, bool& out) {
   if (block.has(key)) out = block.boolean(key);
 }
 
+// The LM damping keys the rbfn and hfnc blocks share (section 3.2: mu_0, eta, bounds, retries).
+template <class Params>
+void set_lm_damping(const YamlNode& block, Params& p) {
+  set_num(block, "mu_initial", p.mu_initial);
+  set_num(block, "eta", p.eta);
+  set_num(block, "mu_min", p.mu_min);
+  set_num(block, "mu_max", p.mu_max);
+  set_count(block, "max_tries", p.max_tries);
+}
+
 }  // namespace
 
 void apply_controller_yaml(const YamlNode& node, control::ControllerConfig& cfg) {
@@ -72,11 +82,7 @@ void apply_controller_yaml(const YamlNode& node, control::ControllerConfig& cfg)
     set_vec(b, "input_scale", r.input_scale);
     set_vec(b, "input_offset", r.input_offset);
     set_num(b, "output_bound", r.output_bound);
-    set_num(b, "mu_initial", r.mu_initial);
-    set_num(b, "eta", r.eta);
-    set_num(b, "mu_min", r.mu_min);
-    set_num(b, "mu_max", r.mu_max);
-    set_count(b, "max_tries", r.max_tries);
+    set_lm_damping(b, r);
     set_num(b, "min_width", r.min_width);
     set_num(b, "forward_gain", r.forward_gain);
   }
@@ -105,11 +111,7 @@ void apply_controller_yaml(const YamlNode& node, control::ControllerConfig& cfg)
     set_num(b, "output_bound", h.output_bound);
     set_bool(b, "use_lm", h.use_lm);
     set_num(b, "learning_rate", h.learning_rate);
-    set_num(b, "mu_initial", h.mu_initial);
-    set_num(b, "eta", h.eta);
-    set_num(b, "mu_min", h.mu_min);
-    set_num(b, "mu_max", h.mu_max);
-    set_count(b, "max_tries", h.max_tries);
+    set_lm_damping(b, h);
     set_num(b, "forward_gain", h.forward_gain);
   }
   if (node.has("safety")) {
