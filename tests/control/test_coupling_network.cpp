@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/coupling_network.hpp"
+#include "network_jacobian_check.hpp"
 
 using namespace armbench::control;
 
@@ -26,23 +27,7 @@ TEST(CouplingNetwork, AnalyticJacobianMatchesCentralDifferencesAndGramIsGGt) {
   const Eigen::MatrixXd GGt = G * G.transpose();
   EXPECT_LT((Eigen::MatrixXd(A) - GGt).norm(), 1e-12 * GGt.norm());
 
-  const double h = 1e-6;
-  double worst = 0;
-  for (std::size_t k = 0; k < theta.size(); ++k) {
-    std::vector<double> tp = theta, tm = theta;
-    tp[k] += h;
-    tm[k] -= h;
-    net.set_parameters(tp);
-    const auto up = net.evaluate(x);
-    const std::vector<double> uplus(up.begin(), up.end());
-    net.set_parameters(tm);
-    const auto um = net.evaluate(x);
-    for (std::size_t j = 0; j < 5; ++j) {
-      const double fd = (uplus[j] - um[j]) / (2 * h);
-      const double an = G(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
-      worst = std::max(worst, std::abs(fd - an) / std::max(std::abs(an), 1e-3));
-    }
-  }
+  const double worst = test_support::worst_central_difference_error(net, theta, x, G);
   EXPECT_LT(worst, 1e-6);
 }
 

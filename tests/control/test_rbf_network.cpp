@@ -7,6 +7,7 @@
 
 #include "control/lm_step.hpp"
 #include "control/rbf_network.hpp"
+#include "network_jacobian_check.hpp"
 
 using namespace armbench::control;
 
@@ -47,26 +48,8 @@ TEST(RbfNetwork, AnalyticJacobianMatchesCentralDifferences) {
   net.set_parameters(theta);
   const auto x = random_input(rng, 10);
   const Eigen::MatrixXd G = net.output_jacobian(x);
-  const double h = 1e-6;
-  double worst = 0.0;
-  for (std::size_t k = 0; k < theta.size(); ++k) {
-    std::vector<double> tp = theta, tm = theta;
-    tp[k] += h;
-    tm[k] -= h;
-    net.set_parameters(tp);
-    const auto up = net.evaluate(x);
-    std::vector<double> uplus(up.begin(), up.end());
-    net.set_parameters(tm);
-    const auto um = net.evaluate(x);
-    for (std::size_t j = 0; j < 5; ++j) {
-      const double fd = (uplus[j] - um[j]) / (2 * h);
-      const double an = G(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
-      const double scale = std::max(std::abs(an), 1e-3);
-      worst = std::max(worst, std::abs(fd - an) / scale);
-    }
-  }
+  const double worst = test_support::worst_central_difference_error(net, theta, x, G);
   EXPECT_LT(worst, 1e-6);
-  net.set_parameters(theta);
 }
 
 TEST(RbfNetwork, StructuredGramAndStepEqualTheTextbookStepOnTheDenseJacobian) {
