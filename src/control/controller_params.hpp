@@ -40,13 +40,29 @@ struct FlcParams {
 /// Self-organizing rule modification, eq. (2). The learning signal uses the scaled and
 /// saturated inputs (the values the FLC sees); consequents live on the output universe and are
 /// clamped to +-consequent_limit.
+/// R3 of docs/readings.md: what eq. (2)'s e(k), ec(k) are. Saturated: beta^1 e, beta^2 ec' on the
+/// universe (what the membership functions see); Scaled: the same, not saturated; Raw: e, ec' in
+/// mm or deg (per second when the error change is read so).
+enum class SofcSignal : std::uint8_t { Saturated, Scaled, Raw };
+
 struct SofcParams {
   std::vector<double> gamma = {0.7};     ///< learning rate gamma_i (paper: 0.7 for i = 1..5)
   std::vector<double> varsigma = {0.5};  ///< weighting distribution varsigma_i (paper: 0.5)
   double forward_gain = 1.0;             ///< M, the direct forward system gain (paper: 1)
   std::size_t reward_delay = 0;          ///< d: the rules that fired at k-d are credited with e(k), ec(k)
   double consequent_limit = 0.0;         ///< |consequent| bound, output-universe units; 0 = flc.universe_limit
+  SofcSignal learning_signal = SofcSignal::Saturated;  ///< eq. 2's e, ec (docs/readings.md, R3)
 };
+
+/// R6 of docs/readings.md: the units X(k) is taken in before input_scale / input_offset.
+enum class RbfnInputUnits : std::uint8_t { Controller, Si };
+/// R7: the LM residual e_j of eq. (10): mm/deg, m/rad, or the fuzzy error E = sat(beta^1 e) on the
+/// universe as the fuzzy law sees it (ours), or beta^1 e not saturated (ours).
+enum class RbfnResidual : std::uint8_t { Controller, Si, Fuzzy, FuzzyLinear };
+/// R8: the parameters LM corrects: weights, centres and widths (eqs. 7-9), or only the weights.
+enum class RbfnTrain : std::uint8_t { All, Weights };
+/// R9: u_R = U tanh(O / U) (the nonlinear transformation layer) or u_R = O (linear neurons).
+enum class RbfnOutputLayer : std::uint8_t { Tanh, Linear };
 
 /// Radial basis function network (eq. 3) trained online by Levenberg-Marquardt (eqs. 5-13).
 /// Inputs X(k) = [theta_r1, e1, ..., theta_rP, eP] (mm/deg), mapped per input as
@@ -68,6 +84,10 @@ struct RbfnParams {
   std::size_t max_tries = 4;                 ///< LM retries with mu * eta per sample before giving up the step
   double min_width = 1e-3;                   ///< widths are kept >= min_width (positive)
   double forward_gain = 1.0;                 ///< de_j/du_R,j = -forward_gain (model-free, as M in the SOFC)
+  RbfnInputUnits input_units = RbfnInputUnits::Controller;  ///< R6 (docs/readings.md)
+  RbfnResidual residual = RbfnResidual::Controller;         ///< R7
+  RbfnTrain train = RbfnTrain::All;                         ///< R8
+  RbfnOutputLayer output_layer = RbfnOutputLayer::Tanh;     ///< R9
 };
 
 /// Independent-joint PID, u = kp e + ki integral(e) + kd de/dt (filtered), with anti-windup

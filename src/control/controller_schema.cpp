@@ -19,6 +19,9 @@ Sizes every_joint(const CC& c) { return {1, c.num_joints}; }
 constexpr std::string_view kFaultActions[] = {"hold_last_safe", "zero"};
 static_assert(static_cast<int>(FaultAction::HoldLastSafe) == 0 && static_cast<int>(FaultAction::Zero) == 1);
 
+constexpr std::string_view kSofcSignals[] = {"saturated", "scaled", "raw"};
+static_assert(static_cast<int>(SofcSignal::Raw) == 2);
+
 constexpr std::string_view kPaperJoints = "paper joints J1..J5";
 constexpr std::string_view kAllJoints = "joints J1..J6";
 
@@ -104,8 +107,14 @@ void add_sofc(params::Schema<CC>& s) {
        .unit = "samples",
        .physical = params::non_negative(),
        .work = params::closed(0, 1000),
-       .source = "estimate: 0 is the paper's form",
+       .source = "paper: eq. 2's indices give 0 (docs/readings.md, R2)",
        .meaning = "d: the rules that fired at k - d are credited with e(k), ec(k)"}));
+  s.add(field<CC, &CC::sofc, &SofcParams::learning_signal>(
+      {.key = "sofc.learning_signal",
+       .unit = "",
+       .source = "reading R3 of docs/readings.md (raw is rejected by units)",
+       .meaning = "eq. 2's e, ec: beta-scaled and saturated, beta-scaled, or raw mm/deg",
+       .choices = kSofcSignals}));
   s.add(field<CC, &CC::sofc, &SofcParams::consequent_limit>(
       {.key = "sofc.consequent_limit",
        .unit = "1",

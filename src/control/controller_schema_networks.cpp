@@ -11,6 +11,13 @@ using CC = ControllerConfig;
 using params::field;
 using Sizes = std::vector<std::size_t>;
 
+constexpr std::string_view kInputUnits[] = {"controller", "si"};
+constexpr std::string_view kResiduals[] = {"controller", "si", "fuzzy", "fuzzy_linear"};
+constexpr std::string_view kTrained[] = {"all", "weights"};
+constexpr std::string_view kOutputLayers[] = {"tanh", "linear"};
+static_assert(static_cast<int>(RbfnResidual::FuzzyLinear) == 3 && static_cast<int>(RbfnTrain::Weights) == 1 &&
+              static_cast<int>(RbfnOutputLayer::Linear) == 1 && static_cast<int>(RbfnInputUnits::Si) == 1);
+
 Sizes input_pairs(const CC& c) { return {1, 2, 2 * c.paper_joints}; }
 
 // The LM damping settings the RBFN and the HFNC network share (section 3.2: mu_0, eta, bounds, retries).
@@ -52,6 +59,35 @@ void add_lm_damping(params::Schema<CC>& s, const std::string& g, std::string_vie
                  const G& p = c.*Group;
                  return p.mu_min <= p.mu_initial && p.mu_initial <= p.mu_max;
                }});
+}
+
+// The RBFN's open readings (docs/readings.md, R6-R9), one key each.
+void add_rbfn_readings(params::Schema<CC>& s) {
+  s.add(field<CC, &CC::rbfn, &RbfnParams::input_units>(
+      {.key = "rbfn.input_units",
+       .unit = "",
+       .source = "reading R6 of docs/readings.md",
+       .meaning = "units of X(k) before rbfn.input_scale/offset: controller (mm, deg) or si (m, rad)",
+       .choices = kInputUnits}));
+  s.add(field<CC, &CC::rbfn, &RbfnParams::residual>(
+      {.key = "rbfn.residual",
+       .unit = "",
+       .source = "reading R7 of docs/readings.md (fuzzy: ours)",
+       .meaning = "the LM residual e_j of eq. 10: controller (mm, deg), si (m, rad), fuzzy (sat(beta^1 e) on the "
+                  "universe) or fuzzy_linear (beta^1 e)",
+       .choices = kResiduals}));
+  s.add(field<CC, &CC::rbfn, &RbfnParams::train>(
+      {.key = "rbfn.train",
+       .unit = "",
+       .source = "reading R8 of docs/readings.md (weights: ours)",
+       .meaning = "what LM corrects: all (weights, centres, widths; eqs. 7-9) or weights (eq. 7 only)",
+       .choices = kTrained}));
+  s.add(field<CC, &CC::rbfn, &RbfnParams::output_layer>(
+      {.key = "rbfn.output_layer",
+       .unit = "",
+       .source = "reading R9 of docs/readings.md",
+       .meaning = "tanh: u_R = U tanh(O / U) (the nonlinear transformation layer); linear: u_R = O",
+       .choices = kOutputLayers}));
 }
 
 }  // namespace
@@ -112,6 +148,7 @@ void add_rbfn(params::Schema<CC>& s) {
                                                          .physical = params::positive(),
                                                          .source = "estimate: model-free, as M in the SOFC",
                                                          .meaning = "M in de_j/du_R,j = -M (the LM residual model)"}));
+  add_rbfn_readings(s);
 }
 
 void add_hfnc(params::Schema<CC>& s) {

@@ -15,6 +15,7 @@ add_executable(test_control
   test_sofc_pid.cpp
   test_hfnc_error_change.cpp
   test_servo_learning.cpp
+  test_readings_keys.cpp
 )
 target_link_libraries(test_control PRIVATE armbench_control GTest::gtest GTest::gtest_main armbench_warnings)
 gtest_discover_tests(test_control)

@@ -62,7 +62,7 @@ TEST(RbfnCompensator, EvaluatesTheRbfnAtTheMappedInputAndTrainsOnTheErrors) {
   p.initial_width = 2.0;
   const std::vector<double> scale = {0.1, 10.0, 0.1, 10.0, 0.1, 10.0}, offset = {1, 0, 2, 0, 3, 0};
   NetworkState learned_c, learned_n;
-  RbfnCompensator c(kP, p, scale, offset, learned_c);
+  RbfnCompensator c(kP, p, scale, offset, {}, 1.0, learned_c);
   RbfNetwork net(2 * kP, kP, p, learned_n);
   const Eigen::VectorXd initial = learned_c.theta;
   Stream s;

@@ -43,6 +43,9 @@ class Compensator {
   /// The structure of the network this compensator trains (the learned-state file's sections),
   /// or nullopt when it learns nothing.
   virtual std::optional<NetworkLayout> network_layout() const noexcept { return std::nullopt; }
+  /// The largest hidden-unit activation at the last evaluate() (an RBFN's largest Gaussian, 0 to
+  /// 1), for health reports (docs/readings.md); 0 for a compensator without such units.
+  virtual double activity() const noexcept { return 0.0; }
   /// Adopts loaded parameters (size-checked by the caller) into the bound NetworkState,
   /// applying the network's own projections (e.g. RBF widths >= min_width).
   virtual void restore(const NetworkState& /*loaded*/) {}

@@ -34,7 +34,7 @@ std::optional<SofcLearning> make_sofc(const Preset& preset, const ControllerConf
   for (std::size_t i = 0; i < p; ++i) gains.push_back({gamma[i], varsigma[i]});
   // consequent_limit 0 means: the output universe's half width L.
   const double limit = cfg.sofc.consequent_limit > 0.0 ? cfg.sofc.consequent_limit : cfg.flc.universe_limit;
-  return SofcLearning(std::move(gains), cfg.sofc.forward_gain, limit, cfg.sofc.reward_delay);
+  return SofcLearning(std::move(gains), cfg.sofc.forward_gain, limit, cfg.sofc.reward_delay, cfg.sofc.learning_signal);
 }
 
 std::vector<PidLaw> make_pid_laws(const ControllerConfig& cfg) {
@@ -54,7 +54,8 @@ std::unique_ptr<Compensator> make_compensator(const Preset& preset, const Contro
       return nullptr;
     case CompensatorKind::Rbfn:
       return std::make_unique<RbfnCompensator>(p, cfg.rbfn, per_joint(cfg.rbfn.input_scale, 2 * p),
-                                               per_joint(cfg.rbfn.input_offset, 2 * p), learned);
+                                               per_joint(cfg.rbfn.input_offset, 2 * p),
+                                               per_joint(cfg.flc.beta_error, p), cfg.flc.universe_limit, learned);
     case CompensatorKind::Coupling:
       return std::make_unique<CouplingCompensator>(p, cfg.hfnc, ec_factor(cfg), learned);
     case CompensatorKind::Pid: {
@@ -146,7 +147,7 @@ void ComposedController::run_fuzzy_joints() noexcept {
   for (std::size_t i = 0; i < p_; ++i) {
     const FuzzyStep s = fuzzy_[i].step(learned_.rule_tables[i], scratch_.e[i], scratch_.ec[i], cycle_.u_prev[i]);
     cycle_.law_part[i] = s.u;  // eqs. 14-16
-    if (sofc_) sofc_->learn(i, s.firing, s.E, s.EC, cycle_.samples, cycle_.firings, learned_.rule_tables[i]);  // eq. 2
+    if (sofc_) sofc_->learn(i, s, cycle_.samples, cycle_.firings, learned_.rule_tables[i]);  // eq. 2
   }
 }
 

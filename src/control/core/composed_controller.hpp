@@ -58,6 +58,8 @@ class ComposedController final : public Controller {
   std::size_t num_fuzzy_joints() const noexcept { return p_; }
   const RuleTable& rule_table(std::size_t joint) const { return learned_.rule_tables.at(joint); }
   const LearnedState& learned_state() const noexcept { return learned_; }
+  /// The compensator's largest hidden activation at the last sample (Compensator::activity), 0 without one.
+  double compensator_activity() const noexcept { return compensator_ ? compensator_->activity() : 0.0; }
 
  private:
   void compute_errors(std::span<const double> ref, std::span<const double> meas) noexcept;

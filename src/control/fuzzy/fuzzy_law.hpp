@@ -9,7 +9,8 @@
 //   u_prev  u(k-1), the law's previous output (V), 0 at the start of a cycle
 // Output (FuzzyStep):
 //   E, EC   the scaled, saturated inputs beta^1 e and beta^2 ec' on [-L, L], where ec' = ec, or
-//           ec / T when the error change is read per second (FlcParams::error_change_per_second)
+//           ec / T when the error change is read per second (FlcParams::error_change_per_second);
+//           also unsaturated (E_linear, EC_linear) and unscaled (e, ec'), for the SOFC's signal
 //   firing  the (at most four) rules that fired for (E, EC)
 //   u       u(k) = u(k-1) + beta^3 defuzzify(table, firing), kept in the voltage range (eq. 16)
 // Immutable after construction; the caller keeps u(k-1) and e(k-1) (CycleState). step() is
@@ -29,8 +30,12 @@ struct FuzzyGains {
 };
 
 struct FuzzyStep {
-  double E = 0.0;   ///< beta^1 e, saturated
-  double EC = 0.0;  ///< beta^2 ec', saturated
+  double E = 0.0;         ///< beta^1 e, saturated
+  double EC = 0.0;        ///< beta^2 ec', saturated
+  double E_linear = 0.0;  ///< beta^1 e, not saturated (a learning-signal reading, R3)
+  double EC_linear = 0.0;
+  double e = 0.0;   ///< e, mm or deg
+  double ec = 0.0;  ///< ec' (per sample, or per second under that reading)
   RuleFiring firing;
   double u = 0.0;  ///< u(k), volts
 };
@@ -44,8 +49,12 @@ class FuzzyLaw {
 
   FuzzyStep step(const RuleTable& table, double e, double ec, double u_prev) const noexcept {
     FuzzyStep s;
-    s.E = std::clamp(g_.beta_error * e, -universe_, universe_);                        // Fig. 5: beta^1 e on [-L, L]
-    s.EC = std::clamp(g_.beta_error_change * ec_factor_ * ec, -universe_, universe_);  // beta^2 ec' on [-L, L]
+    s.e = e;
+    s.ec = ec_factor_ * ec;
+    s.E_linear = g_.beta_error * e;
+    s.EC_linear = g_.beta_error_change * s.ec;
+    s.E = std::clamp(s.E_linear, -universe_, universe_);    // Fig. 5: beta^1 e on [-L, L]
+    s.EC = std::clamp(s.EC_linear, -universe_, universe_);  // beta^2 ec' on [-L, L]
     s.firing = fire_rules(s.E, s.EC, universe_);                                       // product AND
     const double du = g_.beta_output * defuzzify(table, s.firing);                     // eq. 16: du = beta^3 y
     s.u = std::clamp(u_prev + du, vmin_, vmax_);  // eq. 16: u(k) = u(k-1) + du(k), a bounded state

@@ -7,14 +7,25 @@
 namespace armbench::control {
 
 SofcLearning::SofcLearning(std::vector<SofcGains> gains, double forward_gain, double consequent_limit,
-                           std::size_t reward_delay)
+                           std::size_t reward_delay, SofcSignal signal)
     : gains_(std::move(gains)),
       forward_gain_(forward_gain),
       consequent_limit_(consequent_limit),
-      delay_(reward_delay) {}
+      delay_(reward_delay),
+      signal_(signal) {}
 
-void SofcLearning::learn(std::size_t joint, const RuleFiring& now, double E, double EC, std::size_t sample,
-                         std::span<RuleFiring> history, RuleTable& table) const noexcept {
+void SofcLearning::learn(std::size_t joint, const FuzzyStep& step, std::size_t sample, std::span<RuleFiring> history,
+                         RuleTable& table) const noexcept {
+  const RuleFiring& now = step.firing;
+  // eq. 2's e(k), ec(k) in the chosen reading (docs/readings.md, R3).
+  double E = step.E, EC = step.EC;
+  if (signal_ == SofcSignal::Scaled) {
+    E = step.E_linear;
+    EC = step.EC_linear;
+  } else if (signal_ == SofcSignal::Raw) {
+    E = step.e;
+    EC = step.ec;
+  }
   // Reward delay d: the ring holds the firings of the last d + 1 samples; the firing of k - d is
   // credited with the performance E(k), EC(k).
   const std::size_t stride = gains_.size();  // one entry per joint and sample

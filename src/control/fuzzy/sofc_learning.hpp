@@ -3,12 +3,12 @@
 // reward delay d (Procyk-Mamdani credit assignment).
 //
 // Inputs (learn, per sample k and joint i, after the fuzzy law computed du_i(k)):
-//   now      the rules that fired at k (fuzzy_law.hpp), recorded for the credit of sample k + d
-//   E, EC    the scaled, saturated e(k), ec(k): the performance the credited rules are rewarded with
+//   step     the fuzzy law's step of k: the rules that fired, and e(k), ec(k) in the reading of
+//            SofcParams::learning_signal (docs/readings.md, R3; default: scaled and saturated)
 //   sample   how many samples this cycle accepted before k (the history below is per cycle)
 //   history  the firing ring of the cycle, (d + 1) x joints entries (CycleState)
 // Output: the joint's rule table, modified for the rules that fired at k - d:
-//   u^l <- sat(u^l + w_e^l w_ec^l (gamma / M) [(1 - varsigma) E + varsigma EC])         (eq. 2)
+//   u^l <- sat(u^l + w_e^l w_ec^l (gamma / M) [(1 - varsigma) e + varsigma ec])         (eq. 2)
 //   saturated to +-consequent_limit; a non-finite candidate leaves the consequent unchanged.
 //   d = 0 is the paper's form (the rules that fire now are credited). The modified table applies
 //   from k + 1, because the inference of k already happened.
@@ -17,6 +17,8 @@
 #include <span>
 #include <vector>
 
+#include "control/controller_params.hpp"
+#include "control/fuzzy/fuzzy_law.hpp"
 #include "control/fuzzy/rule_base.hpp"
 
 namespace armbench::control {
@@ -30,13 +32,14 @@ struct SofcGains {
 class SofcLearning {
  public:
   /// One SofcGains per joint; M = forward_gain > 0; consequent_limit > 0; reward delay d >= 0.
-  SofcLearning(std::vector<SofcGains> gains, double forward_gain, double consequent_limit, std::size_t reward_delay);
+  SofcLearning(std::vector<SofcGains> gains, double forward_gain, double consequent_limit, std::size_t reward_delay,
+               SofcSignal signal = SofcSignal::Saturated);
 
   /// Entries of the firing history ring a cycle needs: d + 1 samples of every joint.
   std::size_t history_size() const noexcept { return (delay_ + 1) * gains_.size(); }
 
-  void learn(std::size_t joint, const RuleFiring& now, double E, double EC, std::size_t sample,
-             std::span<RuleFiring> history, RuleTable& table) const noexcept;
+  void learn(std::size_t joint, const FuzzyStep& step, std::size_t sample, std::span<RuleFiring> history,
+             RuleTable& table) const noexcept;
 
  private:
   void modify_rules(std::size_t joint, const RuleFiring& credited, double E, double EC, RuleTable& t) const noexcept;
@@ -44,6 +47,7 @@ class SofcLearning {
   std::vector<SofcGains> gains_;
   double forward_gain_, consequent_limit_;
   std::size_t delay_;
+  SofcSignal signal_;
 };
 
 }  // namespace armbench::control

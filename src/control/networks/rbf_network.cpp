@@ -63,17 +63,22 @@ void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, doub
     const double* wi = w + i * n_;
     for (std::size_t j = 0; j < n_; ++j) O[j] += wi[j] * hi;  // O_j = sum_i w_ij h_i, eq. 3
   }
+  if (params_.output_layer == RbfnOutputLayer::Linear) {
+    for (std::size_t j = 0; j < n_; ++j) u_out[j] = O[j];  // eq. 3's linear output neurons
+    return;
+  }
   const double U = params_.output_bound;
-  for (std::size_t j = 0; j < n_; ++j) u_out[j] = U * std::tanh(O[j] / U);  // bounded output layer
+  for (std::size_t j = 0; j < n_; ++j) u_out[j] = U * std::tanh(O[j] / U);  // the nonlinear transformation layer
 }
 
 std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept {
   for (std::size_t k = 0; k < m_; ++k) x_[static_cast<Eigen::Index>(k)] = x[k];
   forward(learned_.theta.data(), h_.data(), d2_.data(), O_.data(), u_.data());
   const double U = params_.output_bound;
+  const bool linear = params_.output_layer == RbfnOutputLayer::Linear;
   for (std::size_t j = 0; j < n_; ++j) {
     const double t = u_[static_cast<Eigen::Index>(j)] / U;
-    slope_[static_cast<Eigen::Index>(j)] = 1.0 - t * t;  // du/dO of U tanh(O / U)
+    slope_[static_cast<Eigen::Index>(j)] = linear ? 1.0 : 1.0 - t * t;  // du/dO of U tanh(O / U), or 1
   }
   return output();
 }
@@ -84,11 +89,13 @@ void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
   const auto n = static_cast<Eigen::Index>(n_);
   A.setZero(n, n);
   double hh = 0.0;
+  const bool all = params_.train == RbfnTrain::All;  // weights only: G has no centre/width columns
   for (std::size_t i = 0; i < s_; ++i) {
     const double hi = h_[static_cast<Eigen::Index>(i)];
     const double d2 = d2_[static_cast<Eigen::Index>(i)];
     const double s2 = sigma[i] * sigma[i];
     hh += hi * hi;
+    if (!all) continue;
     const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
     const double* wi = w + i * n_;
     for (Eigen::Index j = 0; j < n; ++j)
@@ -132,6 +139,8 @@ void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) c
 
 bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
   apply_transpose(gain, y.data(), candidate_.data());
+  if (params_.train == RbfnTrain::Weights)  // reading R8 "weights": eq. 7 only, centres and widths kept
+    for (std::size_t k = s_ * n_; k < num_parameters(); ++k) candidate_[static_cast<Eigen::Index>(k)] = 0.0;
   const Eigen::VectorXd& theta = learned_.theta;
   const auto P = theta.size();
   const auto width_begin = static_cast<Eigen::Index>(s_ * n_ + s_ * m_);

@@ -4,7 +4,9 @@
 //
 // Inputs : x (m values, already mapped by the caller's input scale/offset); for training, the
 //          residual e (n values, the tracking errors e_j(k), eq. 10).
-// Outputs: u_R,j = U tanh(O_j / U), O_j = sum_i w_ij h_i, h_i = exp(-|x - Z_i|^2 / (2 sigma_i^2)).
+// Outputs: u_R,j = U tanh(O_j / U) (or O_j with rbfn.output_layer linear), O_j = sum_i w_ij h_i,
+//          h_i = exp(-|x - Z_i|^2 / (2 sigma_i^2)). With rbfn.train weights, LM corrects only w
+//          (G loses its centre and width columns: c_i = 0 below, and their step is zero).
 //
 // Parameters theta (P = s n + s m + s; 640 for 10-40-5), laid out as
 //   [w_ij at i*n + j | z_ik at s*n + i*m + k | sigma_i at s*n + s*m + i].
@@ -37,6 +39,8 @@ class RbfNetwork {
   std::size_t num_inputs() const noexcept { return m_; }
   std::size_t num_hidden() const noexcept { return s_; }
   std::size_t num_outputs() const noexcept { return n_; }
+  /// max_i h_i at the last evaluate().
+  double max_activation() const noexcept { return h_.size() > 0 ? h_.maxCoeff() : 0.0; }
   std::size_t num_parameters() const noexcept { return static_cast<std::size_t>(learned_.theta.size()); }
   NetworkLayout layout() const noexcept { return {"rbfn", {m_, s_, n_}}; }
 
