@@ -50,7 +50,9 @@ endif()
 add_library(armbench_experiment STATIC
   simulation_runner.cpp
   case_runner.cpp
-  reproduction.cpp)
+  reproduction.cpp
+  readings_health.cpp
+  readings_runner.cpp)
 pkg_check_modules(ARMBENCH_EXP_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(armbench_experiment
   PUBLIC armbench_case armbench_plant Threads::Threads

@@ -7,7 +7,7 @@
 namespace armbench::experiment {
 
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
-                      const std::string& controller_name, int cycle) {
+                      const std::string& controller_name, int cycle, const SampleObserver& observer) {
   CycleRecord rec;
   rec.controller = controller_name;
   rec.cycle = cycle;
@@ -21,6 +21,7 @@ CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller,
     plant.measured_positions(measured);
     controller.update(static_cast<std::int64_t>(k), ref.joints[k], measured, command);
     controller.last_command_parts(fuzzy, network);
+    if (observer) observer(k);
     rec.t.push_back(ref.t[k]);
     rec.reference.push_back(ref.joints[k]);
     rec.measured.push_back(measured);

@@ -10,6 +10,7 @@
 //            plant.set_voltage(u(k)); plant.advance(1 / control_rate)   (zero-order hold)
 // Output : CycleRecord (reference, measured, command and its fuzzy/network parts; for workspace
 //          cases the tool point of the reference path and of the measured joints, mm).
+#include <functional>
 #include <string>
 
 #include "control/controller.hpp"
@@ -19,8 +20,11 @@
 
 namespace armbench::experiment {
 
+/// Called after the controller's update of sample k (for tools that read its internals).
+using SampleObserver = std::function<void(std::size_t k)>;
+
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
-                      const std::string& controller_name, int cycle);
+                      const std::string& controller_name, int cycle, const SampleObserver& observer = {});
 
 /// "bullet <btGetVersion()>" for the manifest.
 std::string bullet_runtime_version();

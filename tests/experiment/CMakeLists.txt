@@ -14,7 +14,7 @@ gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DI
 if(NOT TARGET armbench_experiment OR NOT TARGET armbench)
   return()
 endif()
-add_executable(test_experiment_sim test_simulation.cpp)
+add_executable(test_experiment_sim test_simulation.cpp test_readings.cpp)
 target_link_libraries(test_experiment_sim PRIVATE armbench_experiment GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment_sim PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                        ARMBENCH_EXE="$<TARGET_FILE:armbench>")

@@ -1,0 +1,46 @@
+// `armbench readings --out DIR`: every candidate reading of the paper (docs/readings.md) on Case 1,
+// with the network-health figures of the readings protocol (src/experiment/readings_runner.hpp).
+#include <iostream>
+
+#include "app/command_registry.hpp"
+
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+#include <memory>
+
+#include "experiment/readings_runner.hpp"
+
+namespace {
+
+using namespace armbench;
+
+struct ReadingsArgs {
+  std::string file = "experiments/readings.yaml", out;
+  int jobs = 2;
+  bool quiet = false;
+};
+
+std::function<int()> setup_readings(CLI::App& root) {
+  auto args = std::make_shared<ReadingsArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "readings", "Run every candidate reading of the paper on Case 1 and write the comparison (docs/readings.md)");
+  cmd->footer(armbench::app::kExitCodeFooter);
+  cmd->add_option("--out", args->out, "output directory (replaced only when every run succeeded)")->required();
+  cmd->add_option("--readings", args->file, "readings YAML (default experiments/readings.yaml)");
+  cmd->add_option("--jobs", args->jobs, "candidate runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  return [args]() -> int {
+    experiment::ReadingsOptions o;
+    o.file = args->file;
+    o.out = args->out;
+    o.jobs = args->jobs;
+    o.quiet = args->quiet;
+    const std::size_t n = experiment::run_readings(o);
+    if (!args->quiet) std::cerr << "[readings] wrote " << n << " rows to " << args->out << "\n";
+    return 0;
+  };
+}
+
+const bool registered = armbench::app::register_command("readings", setup_readings);
+
+}  // namespace
+#endif
