@@ -30,6 +30,11 @@ cycles: 1
 # results/README.md). Set error_change_per_second: false for the literal reading.
 parameters:
   flc: {error_change_per_second: true}
+  # The RBFN's readings (docs/readings.md, decided once for all cases by its protocol): inputs in
+  # SI units (R6); and, since no reading the text allows keeps the network healthy on Case 1, our
+  # three changes of protocol step 4: LM trains only the output weights, mu never below mu_0 = 0.01,
+  # the residual is the fuzzy error sat(beta^1 e) (R7, R8, R11). One key each restores the paper's.
+  rbfn: {input_units: si, residual: fuzzy, train: weights, mu_min: 0.01}
 controllers:
   flc: {}
   pid: {}
