@@ -12,6 +12,7 @@
 #include "experiment/learned_state.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
 #include "experiment/timeseries_csv.hpp"
 #include "model/robot_model.hpp"
@@ -95,23 +96,13 @@ const experiment::ControllerRun& check_options(const RtRunOptions& opt, experime
 // Returns where the state came from (for run.txt).
 std::string load_initial_state(const RtRunOptions& opt, const experiment::CaseConfig& cfg, const std::string& name,
                                control::Controller& controller) {
-  std::string learned_from = "initial state";
-  std::optional<fs::path> state_dir;
-  if (!opt.initial_state.empty()) {
-    state_dir = opt.initial_state;
-  } else if (!opt.fresh) {
-    state_dir = experiment::resolve_initial_state_dir(cfg, opt.out);
-  }
-  if (state_dir) {
-    const fs::path file = experiment::learned_state_file(*state_dir, name);
-    if (!fs::exists(file))
-      throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),
-                        "no learned state for this controller (run the earlier case first, or pass --fresh)");
-    experiment::load_learned_state_file(controller, file, cfg.file.string(), cfg.initial_state_line,
-                                        "initial_state_from");
-    learned_from = file.string();
-  }
-  return learned_from;
+  std::optional<fs::path> override_dir;
+  if (!opt.initial_state.empty()) override_dir = opt.initial_state;
+  const std::optional<fs::path> dir = experiment::initial_state_dir(cfg, opt.out, override_dir, opt.fresh);
+  if (!dir) return "initial state";
+  const fs::path file = experiment::initial_state_file(cfg, *dir, name);
+  experiment::load_initial_state(controller, cfg, file);
+  return file.string();
 }
 
 // Everything that can fail on bad input: config, case, reference, controller, learned state.
@@ -189,13 +180,13 @@ void write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecor
     }
   }
   if (record.size() > 0) {
-    experiment::write_metrics_csv(dir / "metrics.csv", experiment::compute_metrics(run.cfg.name, record));
+    experiment::write_metrics_csv(dir / experiment::kMetricsFileName, experiment::compute_metrics(run.cfg.name, record));
     experiment::write_timeseries_csv(dir / experiment::timeseries_file_name(run.name, 1), record);
   }
-  timing.write_summary_csv(dir / "timing.csv");
-  timing.write_cycles_csv(dir / "timing_cycles.csv");
-  experiment::save_learned_state_file(*run.controller, dir / ("learned_" + run.name + ".txt"));
-  experiment::write_file_atomically(dir / "run.txt", summary_text(run, o, timing.summary(), hw));
+  timing.write_summary_csv(dir / experiment::kTimingFileName);
+  timing.write_cycles_csv(dir / experiment::kTimingCyclesFileName);
+  experiment::save_learned_state_file(*run.controller, experiment::learned_state_file(dir, run.name));
+  experiment::write_file_atomically(dir / experiment::kRunSummaryFileName, summary_text(run, o, timing.summary(), hw));
 }
 
 void report(const PreparedRun& run, const RunOutcome& o, const TimingSummary& ts, const RtRunOptions& opt,

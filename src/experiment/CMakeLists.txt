@@ -12,6 +12,11 @@ pkg_check_modules(ARMBENCH_VER_URDFDOM QUIET urdfdom)
 pkg_check_modules(ARMBENCH_VER_BULLET QUIET bullet-float64)
 pkg_check_modules(ARMBENCH_VER_YAMLCPP QUIET yaml-cpp)
 
+# armbench_results_format: the results directory's file and column names, for every writer and
+# reader (the runners, armbench-rt, the renderer). Needs only the joint labels.
+add_library(armbench_results_format STATIC results_format.cpp)
+target_link_libraries(armbench_results_format PUBLIC armbench_common PRIVATE armbench_warnings)
+
 set(_case_needs armbench_yaml armbench_control armbench_kinematics armbench_trajectory armbench_model)
 foreach(dep ${_case_needs})
   if(NOT TARGET ${dep})
@@ -35,7 +40,8 @@ add_library(armbench_case STATIC
   cli_support.cpp)
 target_link_libraries(armbench_case
   PUBLIC armbench_common armbench_yaml armbench_control armbench_kinematics armbench_trajectory
-         armbench_model armbench_plant_options nlohmann_json::nlohmann_json Eigen3::Eigen
+         armbench_model armbench_plant_options armbench_results_format nlohmann_json::nlohmann_json
+         Eigen3::Eigen
   PRIVATE OpenSSL::Crypto armbench_warnings)
 target_compile_definitions(armbench_case PRIVATE
   ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

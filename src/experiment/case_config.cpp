@@ -7,6 +7,7 @@
 #include "control/controller_factory.hpp"
 #include "experiment/controller_yaml.hpp"
 #include "plant/plant_options_schema.hpp"
+#include "experiment/results_format.hpp"
 
 namespace armbench::experiment {
 
@@ -163,7 +164,7 @@ CaseConfig load_case(const fs::path& yaml) {
 }
 
 fs::path learned_state_file(const fs::path& run_dir, const std::string& controller) {
-  return run_dir / ("learned_" + controller + ".txt");
+  return run_dir / learned_state_file_name(controller);
 }
 
 std::optional<fs::path> resolve_initial_state_dir(const CaseConfig& cfg, const fs::path& out) {

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -17,6 +16,7 @@
 #include "experiment/learned_state.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
 #include "experiment/timeseries_csv.hpp"
@@ -30,6 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One controller's run: its cycles in sequence on its own plant.
 struct Job {
   const ControllerRun* run = nullptr;
   std::optional<fs::path> initial_state;
@@ -37,6 +38,33 @@ struct Job {
   std::vector<CycleRecord> cycles;
   std::string learned_reported, learned_final;
   std::exception_ptr error;
+};
+
+// Everything run_case decides from its inputs before anything runs.
+struct PreparedCase {
+  CaseConfig cfg;
+  std::vector<ControllerRun> selected;
+  model::RobotModel robot;
+  model::ActuatorSet actuators;
+  ReferenceTable ref;
+  std::optional<fs::path> state_dir;
+  std::vector<Job> jobs;              ///< one per selected controller, pointing into `selected`
+  std::vector<fs::path> input_files;  ///< for the manifest
+};
+
+// Progress lines on stderr, one at a time from any thread.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet) {}
+  void line(const std::string& text) {
+    if (quiet_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::cerr << text << std::endl;
+  }
+
+ private:
+  bool quiet_;
+  std::mutex mutex_;
 };
 
 std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
@@ -50,25 +78,16 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   return s;
 }
 
-}  // namespace
-
-CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  CaseConfig cfg = load_case(case_yaml);
-  if (opt.seed) cfg.seed = *opt.seed;
-
-  // Controller selection and cycle override.
+// The case's controllers, or those named by --controllers, with --cycles applied.
+std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml,
+                                              const RunOptions& opt) {
   std::vector<ControllerRun> selected;
-  if (opt.controllers.empty()) {
-    selected = cfg.controllers;
-  } else {
-    for (const std::string& name : opt.controllers) {
-      const ControllerRun* r = cfg.find(name);
-      if (r == nullptr)
-        throw ConfigError(case_yaml.string(), 0, "controllers", name,
-                          "controller not in this case file (--controllers)");
-      selected.push_back(*r);
-    }
+  if (opt.controllers.empty()) selected = cfg.controllers;
+  for (const std::string& name : opt.controllers) {
+    const ControllerRun* r = cfg.find(name);
+    if (r == nullptr)
+      throw ConfigError(case_yaml.string(), 0, "controllers", name, "controller not in this case file (--controllers)");
+    selected.push_back(*r);
   }
   if (opt.cycles) {
     if (*opt.cycles < 1) throw std::invalid_argument("--cycles must be >= 1");
@@ -77,78 +96,72 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
       r.long_run_cycles = 0;
     }
   }
+  return selected;
+}
 
-  // Everything that can be wrong with the input is found here, before anything runs.
-  const model::RobotModel robot = model::load_urdf(cfg.urdf.string());
-  const model::ActuatorSet actuators = model::load_actuators(cfg.actuators.string());
-  const ReferenceTable ref = make_reference(cfg, joint_limits_from_model(robot));
-  std::optional<fs::path> state_dir =
-      opt.initial_state_dir ? opt.initial_state_dir : resolve_initial_state_dir(cfg, opt.out);
-  std::vector<Job> jobs(selected.size());
-  std::vector<fs::path> inputs = {cfg.file, cfg.urdf, cfg.actuators};
-  for (std::size_t i = 0; i < selected.size(); ++i) {
-    jobs[i].run = &selected[i];
-    if (state_dir) {
-      const fs::path f = learned_state_file(*state_dir, selected[i].name);
-      if (!fs::is_regular_file(f))
-        throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", f.string(),
-                          "learned-state file not found (run the case it comes from first)");
-      jobs[i].initial_state = f;
-      inputs.push_back(f);
+// Everything that can be wrong with the input is found here, before anything runs.
+void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) {
+  p.cfg = load_case(case_yaml);
+  if (opt.seed) p.cfg.seed = *opt.seed;
+  p.selected = select_controllers(p.cfg, case_yaml, opt);
+  p.robot = model::load_urdf(p.cfg.urdf.string());
+  p.actuators = model::load_actuators(p.cfg.actuators.string());
+  p.ref = make_reference(p.cfg, joint_limits_from_model(p.robot));
+  p.state_dir = initial_state_dir(p.cfg, opt.out, opt.initial_state_dir, false);
+  p.jobs.resize(p.selected.size());
+  p.input_files = {p.cfg.file, p.cfg.urdf, p.cfg.actuators};
+  for (std::size_t i = 0; i < p.selected.size(); ++i) {
+    p.jobs[i].run = &p.selected[i];
+    if (p.state_dir) {
+      const fs::path f = initial_state_file(p.cfg, *p.state_dir, p.selected[i].name);
+      p.jobs[i].initial_state = f;
+      p.input_files.push_back(f);
     }
-    control::make_controller(selected[i].config);  // construction errors surface before the run
+    control::make_controller(p.selected[i].config);  // construction errors surface before the run
   }
+}
 
-  plant::PlantOptions popt = cfg.plant;
-  popt.noise_seed = cfg.seed;
-
-  StagingDir staging(opt.out);
-  std::mutex progress_mutex;
-  auto progress = [&](const std::string& line) {
-    if (opt.quiet) return;
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    std::cerr << line << std::endl;
-  };
-
-  auto run_job = [&](Job& job) {
-    try {
-      const ControllerRun& run = *job.run;
-      plant::RobotPlant plant(robot, actuators, popt);
-      std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
-      if (job.initial_state)
-        load_learned_state_file(*controller, *job.initial_state, cfg.file.string(), cfg.initial_state_line,
-                                "initial_state_from");
-      const int total = run.total_cycles();
-      for (int c = 1; c <= total; ++c) {
-        job.cycles.push_back(run_cycle(plant, *controller, ref, run.name, c));
-        progress("[" + cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
-                 ": RMS " + rms_summary(cfg.name, job.cycles.back()));
-        std::ostringstream state;
-        if (c == run.cycles) {
-          controller->save_learned_state(state);
-          job.learned_reported = state.str();
-        }
-        if (c == total && total != run.cycles) {
-          controller->save_learned_state(state);
-          job.learned_final = state.str();
-        }
+// One job: every cycle of one controller, its learned state carried across cycles and saved after
+// the reported cycle and (long runs) after the last. Exceptions are kept for the caller.
+void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, Job& job) {
+  try {
+    const ControllerRun& run = *job.run;
+    plant::RobotPlant plant(p.robot, p.actuators, popt);
+    std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
+    if (job.initial_state) load_initial_state(*controller, p.cfg, *job.initial_state);
+    const int total = run.total_cycles();
+    for (int c = 1; c <= total; ++c) {
+      job.cycles.push_back(run_cycle(plant, *controller, p.ref, run.name, c));
+      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
+                    ": RMS " + rms_summary(p.cfg.name, job.cycles.back()));
+      std::ostringstream state;
+      if (c == run.cycles) {
+        controller->save_learned_state(state);
+        job.learned_reported = state.str();
       }
-    } catch (...) {
-      job.error = std::current_exception();
+      if (c == total && total != run.cycles) {
+        controller->save_learned_state(state);
+        job.learned_final = state.str();
+      }
     }
-  };
+  } catch (...) {
+    job.error = std::current_exception();
+  }
+}
 
-  // Longest jobs first so two threads finish together; the order does not affect any output.
-  std::vector<std::size_t> order(jobs.size());
+// Runs every job on up to `jobs` threads, longest first so two threads finish together; the order
+// does not affect any output. Rethrows the first job's error (in case-file order).
+void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, int jobs) {
+  std::vector<std::size_t> order(p.jobs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return jobs[a].run->total_cycles() > jobs[b].run->total_cycles();
+    return p.jobs[a].run->total_cycles() > p.jobs[b].run->total_cycles();
   });
   std::atomic<std::size_t> next{0};
-  const int nthreads = std::max(1, std::min<int>(opt.jobs, static_cast<int>(jobs.size())));
   auto worker = [&] {
-    for (std::size_t i = next++; i < order.size(); i = next++) run_job(jobs[order[i]]);
+    for (std::size_t i = next++; i < order.size(); i = next++) run_job(p, popt, progress, p.jobs[order[i]]);
   };
+  const int nthreads = std::max(1, std::min<int>(jobs, static_cast<int>(p.jobs.size())));
   if (nthreads == 1) {
     worker();
   } else {
@@ -156,43 +169,66 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
     for (int t = 0; t < nthreads; ++t) threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
   }
-  for (const Job& j : jobs)
+  for (const Job& j : p.jobs)
     if (j.error) std::rethrow_exception(j.error);
+}
 
-  // Outputs, in the case file's controller order.
+// Time series, learned state and metrics into `dir`, in the case file's controller order.
+CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
   CaseResult result;
-  result.case_name = cfg.name;
-  result.dir = opt.out;
-  for (const Job& j : jobs) {
+  result.case_name = p.cfg.name;
+  for (const Job& j : p.jobs) {
     result.reported_cycles[j.run->name] = j.run->cycles;
     for (const CycleRecord& rec : j.cycles) {
-      write_timeseries_csv(staging.path() / timeseries_file_name(rec.controller, rec.cycle), rec);
-      const auto rows = compute_metrics(cfg.name, rec);
+      write_timeseries_csv(dir / timeseries_file_name(rec.controller, rec.cycle), rec);
+      const auto rows = compute_metrics(p.cfg.name, rec);
       result.rows.insert(result.rows.end(), rows.begin(), rows.end());
-      result.simulated_time_s += ref.duration();
+      result.simulated_time_s += p.ref.duration();
     }
-    write_file_atomically(learned_state_file(staging.path(), j.run->name), j.learned_reported);
+    write_file_atomically(learned_state_file(dir, j.run->name), j.learned_reported);
     if (!j.learned_final.empty())
-      write_file_atomically(staging.path() / ("learned_" + j.run->name + "_final.txt"), j.learned_final);
+      write_file_atomically(dir / final_learned_state_file_name(j.run->name), j.learned_final);
   }
-  write_metrics_csv(staging.path() / "metrics.csv", result.rows);
+  write_metrics_csv(dir / kMetricsFileName, result.rows);
+  return result;
+}
 
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+void write_case_manifest(const PreparedCase& p, const CaseResult& result, const std::string& command_line,
+                         const fs::path& dir) {
   ManifestInputs mi;
-  mi.case_name = cfg.name;
-  mi.input_files = inputs;
-  mi.seed = cfg.seed;
+  mi.case_name = p.cfg.name;
+  mi.input_files = p.input_files;
+  mi.seed = p.cfg.seed;
   mi.wall_time_s = result.wall_time_s;
   mi.simulated_time_s = result.simulated_time_s;
   mi.extra_versions["bullet (btGetVersion)"] = bullet_runtime_version();
-  for (const Job& j : jobs) mi.controllers.push_back(j.run->name);
-  mi.command_line = opt.command_line;
+  for (const Job& j : p.jobs) mi.controllers.push_back(j.run->name);
+  mi.command_line = command_line;
   nlohmann::json manifest = make_manifest(mi);
   manifest["reported_cycles"] = result.reported_cycles;
-  manifest["control_rate_hz"] = cfg.control_rate_hz;
-  manifest["physics_dt"] = cfg.plant.physics_dt;
-  if (state_dir) manifest["initial_state_from"] = state_dir->string();
-  write_file_atomically(staging.path() / "manifest.json", manifest.dump(2) + "\n");
+  manifest["control_rate_hz"] = p.cfg.control_rate_hz;
+  manifest["physics_dt"] = p.cfg.plant.physics_dt;
+  if (p.state_dir) manifest["initial_state_from"] = p.state_dir->string();
+  write_file_atomically(dir / kManifestFileName, manifest.dump(2) + "\n");
+}
+
+}  // namespace
+
+CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  PreparedCase p;
+  prepare(case_yaml, opt, p);
+  plant::PlantOptions popt = p.cfg.plant;
+  popt.noise_seed = p.cfg.seed;
+
+  StagingDir staging(opt.out);  // outputs appear complete or not at all
+  Progress progress(opt.quiet);
+  run_jobs(p, popt, progress, opt.jobs);
+
+  CaseResult result = write_outputs(p, staging.path());
+  result.dir = opt.out;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  write_case_manifest(p, result, opt.command_line, staging.path());
   staging.commit();
   return result;
 }

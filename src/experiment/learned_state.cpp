@@ -26,4 +26,25 @@ void load_learned_state_file(control::Controller& c, const std::filesystem::path
   }
 }
 
+std::optional<std::filesystem::path> initial_state_dir(const CaseConfig& cfg, const std::filesystem::path& out,
+                                                       const std::optional<std::filesystem::path>& override_dir,
+                                                       bool fresh) {
+  if (override_dir) return override_dir;
+  if (fresh) return std::nullopt;
+  return resolve_initial_state_dir(cfg, out);
+}
+
+std::filesystem::path initial_state_file(const CaseConfig& cfg, const std::filesystem::path& dir,
+                                         const std::string& controller) {
+  const std::filesystem::path file = learned_state_file(dir, controller);
+  if (!std::filesystem::is_regular_file(file))
+    throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),
+                      "no learned state for this controller (run the case it comes from first)");
+  return file;
+}
+
+void load_initial_state(control::Controller& c, const CaseConfig& cfg, const std::filesystem::path& file) {
+  load_learned_state_file(c, file, cfg.file.string(), cfg.initial_state_line, "initial_state_from");
+}
+
 }  // namespace armbench::experiment

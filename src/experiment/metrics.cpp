@@ -102,7 +102,9 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& file) {
     ++lineno;
     if (line.empty()) continue;
     const std::vector<std::string> c = split_csv(line);
-    if (c.size() != 9) throw ConfigError(file.string(), lineno, "", line, "expected 9 columns");
+    if (c.size() != kMetricsColumns)
+      throw ConfigError(file.string(), lineno, "", line,
+                        "expected " + std::to_string(kMetricsColumns) + " columns");
     try {
       MetricsRow r;
       r.case_name = c[0];

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "experiment/cycle_record.hpp"
+#include "experiment/results_format.hpp"  // kMetricsHeader
 
 namespace armbench::experiment {
 
@@ -25,9 +26,6 @@ struct MetricsRow {
   double max_abs_error = 0.0, rms_error = 0.0;
   std::optional<double> control_tv, control_max_abs;
 };
-
-inline constexpr const char* kMetricsHeader =
-    "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs";
 
 std::vector<MetricsRow> compute_metrics(const std::string& case_name, const CycleRecord& record);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/config_error.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
 
 namespace armbench::experiment {
@@ -17,16 +18,17 @@ constexpr const char* kEnd = "<!-- END armbench reproduce -->";
 
 CaseRun read_case_run(const std::filesystem::path& dir) {
   CaseRun run;
-  run.rows = read_metrics_csv(dir / "metrics.csv");
-  std::ifstream in(dir / "manifest.json");
-  if (!in) throw ConfigError((dir / "manifest.json").string(), 0, "", "", "no such file");
+  run.rows = read_metrics_csv(dir / kMetricsFileName);
+  const std::filesystem::path manifest = dir / kManifestFileName;
+  std::ifstream in(manifest);
+  if (!in) throw ConfigError(manifest.string(), 0, "", "", "no such file");
   nlohmann::json j;
   try {
     in >> j;
     run.case_name = j.at("case").get<std::string>();
     for (const auto& [k, v] : j.at("reported_cycles").items()) run.reported_cycles[k] = v.get<int>();
   } catch (const nlohmann::json::exception& e) {
-    throw ConfigError((dir / "manifest.json").string(), 0, "", "", std::string("malformed manifest: ") + e.what());
+    throw ConfigError(manifest.string(), 0, "", "", std::string("malformed manifest: ") + e.what());
   }
   return run;
 }
@@ -49,11 +51,11 @@ ReportSummary write_results_report(const std::filesystem::path& results_dir, con
   ReportSummary s;
   s.comparison = compare_with_paper(runs);
   s.claims = evaluate_claims(runs);
-  write_file_atomically(results_dir / "paper_comparison.csv", comparison_csv(s.comparison));
-  write_file_atomically(results_dir / "claims.csv", claims_csv(s.claims));
+  write_file_atomically(results_dir / kPaperComparisonFileName, comparison_csv(s.comparison));
+  write_file_atomically(results_dir / kClaimsFileName, claims_csv(s.claims));
   std::string existing;
   {
-    std::ifstream in(results_dir / "README.md");
+    std::ifstream in(results_dir / kResultsReadmeFileName);
     if (in) {
       std::stringstream ss;
       ss << in.rdbuf();
@@ -62,7 +64,7 @@ ReportSummary write_results_report(const std::filesystem::path& results_dir, con
   }
   if (existing.empty()) existing = "# Results\n";
   const std::string generated = extra_markdown + "\n" + comparison_markdown(runs, s.comparison, s.claims);
-  write_file_atomically(results_dir / "README.md", splice_generated_section(existing, generated));
+  write_file_atomically(results_dir / kResultsReadmeFileName, splice_generated_section(existing, generated));
   return s;
 }
 

@@ -15,23 +15,6 @@ void append_fixed(std::string& line, double v) {
 }
 }  // namespace
 
-std::string timeseries_header(bool cartesian) {
-  std::string h = "t";
-  for (std::size_t j = 0; j < kNumJoints; ++j) {
-    const std::string p(kJointLabels[j]);
-    for (const char* s : {"_ref", "_meas", "_err", "_u", "_u_fuzzy", "_u_net"}) h += "," + p + s;
-  }
-  if (cartesian) {
-    for (const char* a : {"X", "Y", "Z"})
-      for (const char* s : {"_ref", "_meas", "_err"}) h += std::string(",") + a + s;
-  }
-  return h;
-}
-
-std::string timeseries_file_name(const std::string& controller, int cycle) {
-  return "timeseries_" + controller + "_c" + std::to_string(cycle) + ".csv";
-}
-
 void write_timeseries_csv(const std::filesystem::path& file, const CycleRecord& r) {
   std::string text = timeseries_header(r.cartesian) + "\n";
   text.reserve(r.size() * (r.cartesian ? 700 : 600));

@@ -3,18 +3,18 @@
 // scripts/plot and the hardware comparison.
 //
 // Inputs : a CycleRecord.
-// Output : columns  t, then for J1..J6: J<i>_ref,J<i>_meas,J<i>_err,J<i>_u,J<i>_u_fuzzy,J<i>_u_net
-//          (mm or deg; volts), then for Cartesian cases X_ref,X_meas,X_err,Y_...,Z_... (tool, mm).
+// Output : the columns of timeseries_header() (results_format.hpp): t, then for J1..J6:
+//          J<i>_ref,J<i>_meas,J<i>_err,J<i>_u,J<i>_u_fuzzy,J<i>_u_net (mm or deg; volts), then for
+//          Cartesian cases X_ref,X_meas,X_err,Y_...,Z_... (tool, mm), one value per column in that order.
 //          Fixed "%.6f" formatting (std::to_chars), so identical runs give identical bytes.
 #include <filesystem>
 #include <string>
 
 #include "experiment/cycle_record.hpp"
+#include "experiment/results_format.hpp"  // timeseries_header, timeseries_file_name
 
 namespace armbench::experiment {
 
-std::string timeseries_header(bool cartesian);
-std::string timeseries_file_name(const std::string& controller, int cycle);
 void write_timeseries_csv(const std::filesystem::path& file, const CycleRecord& record);
 
 }  // namespace armbench::experiment

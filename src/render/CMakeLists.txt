@@ -22,10 +22,11 @@ add_library(armbench_render STATIC
   robot_drawing.cpp
   run_timeseries.cpp
   video_encoder.cpp
-  case_renderings.cpp)
+  case_renderings.cpp
+  tool_path_figure.cpp)
 target_include_directories(armbench_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench_render
-  PUBLIC armbench_common armbench_model Eigen3::Eigen
+  PUBLIC armbench_common armbench_model armbench_results_format Eigen3::Eigen
   PRIVATE PkgConfig::ARMBENCH_OSMESA PkgConfig::ARMBENCH_LIBPNG armbench_warnings)
 # cmd_render.cpp (compiled into the armbench program whatever layers exist) registers the
 # `render` subcommand only when this library is linked.

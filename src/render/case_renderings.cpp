@@ -1,26 +1,18 @@
 #include "render/case_renderings.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "common/units.hpp"
+#include "render/figure_style.hpp"
 #include "render/png_writer.hpp"
 #include "render/render_error.hpp"
 #include "render/text_overlay.hpp"
+#include "render/tool_path_figure.hpp"
 #include "render/video_encoder.hpp"
 
 namespace armbench::render {
 namespace {
-
-const Eigen::Vector3f kDesiredRgb{0.05f, 0.05f, 0.05f};
-const Eigen::Vector3f kActualRgb{0.95f, 0.45f, 0.0f};
-constexpr Rgb kCaptionRgb{20, 20, 20};
-
-Eigen::Vector3d mm_to_world(const std::array<double, 3>& p) {
-  return {units::m_from_mm(p[0]), units::m_from_mm(p[1]), units::m_from_mm(p[2])};
-}
 
 /// Desired and actual tool paths of a run in world metres: from the X/Y/Z columns when the run
 /// has them, otherwise from the URDF kinematics of the reference / measured joints.
@@ -44,25 +36,6 @@ ToolPaths tool_paths(const RobotDrawing& robot, const RunTimeseries& run) {
   return paths;
 }
 
-int caption_scale(const Image& image) { return std::max(1, image.height / 240); }
-
-/// Text on a white box, so it stays legible over lines and the robot.
-void label(Image& image, int x, int y, const std::string& text, int s, Rgb colour) {
-  image.fill_rect(x - s, y - s, x + text_width(text, s), y + 8 * s, {255, 255, 255});
-  draw_text(image, x, y, text, s, colour);
-}
-
-void caption(Image& image, const std::string& text) {
-  const int s = caption_scale(image);
-  label(image, 4 * s, 4 * s, text, s, kCaptionRgb);
-}
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
 void ensure_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -77,6 +50,103 @@ void clear_frames(const std::filesystem::path& dir) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") std::filesystem::remove(entry.path(), ec);
   }
+}
+
+// options.controller, or (empty) the first of sfrbfnc, sofc, hfnc, flc, pid the directory holds.
+std::string shown_controller(const std::filesystem::path& case_dir, const RenderOptions& options) {
+  if (!options.controller.empty()) return options.controller;
+  for (const char* candidate : {"sfrbfnc", "sofc", "hfnc", "flc", "pid"})
+    if (!recorded_cycles(case_dir, candidate).empty()) return candidate;
+  return "sfrbfnc";
+}
+
+// The case directory's own name ("case3"), also for a path that ends in a separator.
+std::string case_name_of(const std::filesystem::path& case_dir) {
+  const std::filesystem::path dir = std::filesystem::absolute(case_dir).lexically_normal();
+  return dir.filename().string().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+}
+
+// The caption's "<case>  <controller>  CYCLE <n>", the cycle read from the CSV's name.
+std::string run_label(const std::string& case_name, const std::string& controller, const std::filesystem::path& csv) {
+  std::string cycle_text = csv.stem().string();
+  cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
+  return case_name + "  " + controller + "  CYCLE " + cycle_text;
+}
+
+std::string sample_caption(const std::string& label, const RunTimeseries& run, std::size_t k) {
+  return label + "  T = " + format_number("%.3f", run.t[k]) + " S";
+}
+
+// What the stills and frames are drawn from.
+struct ShownRun {
+  const RobotDrawing& robot;
+  const RunTimeseries& run;
+  std::string label;
+};
+
+void write_stills(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
+                  CaseRenderingReport& report) {
+  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, options.still_supersample);
+  report.renderer = renderer.renderer_name();
+  const std::pair<std::size_t, const char*> stills[] = {{0, "still_start.png"},
+                                                        {shown.run.size() - 1, "still_end.png"}};
+  for (const auto& [k, name] : stills) {
+    const Image image =
+        render_run_sample(renderer, shown.robot, shown.run, k, options, sample_caption(shown.label, shown.run, k));
+    write_png(image, out_dir / name);
+    report.files.push_back(out_dir / name);
+  }
+}
+
+// motion.mp4 from the frames, when asked for and ffmpeg is on PATH; the playback rate makes the
+// video real time for the frames actually chosen.
+void encode_video(const RunTimeseries& run, std::size_t frames, const RenderOptions& options,
+                  const std::filesystem::path& out_dir, CaseRenderingReport& report) {
+  if (!options.video) {
+    report.video_status = "disabled";
+    return;
+  }
+  if (!ffmpeg_on_path()) {
+    report.video_status = "ffmpeg not on PATH, no video";
+    return;
+  }
+  const double duration = run.t.back() - run.t.front();
+  const double rate = duration > 0.0 ? static_cast<double>(frames - 1) / duration : options.frame_rate;
+  encode_mp4(out_dir / "frames", rate, out_dir / "motion.mp4");
+  report.files.push_back(out_dir / "motion.mp4");
+  report.video_status = "written";
+}
+
+void write_frames(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
+                  CaseRenderingReport& report) {
+  const std::filesystem::path frames_dir = out_dir / "frames";
+  ensure_dir(frames_dir);
+  clear_frames(frames_dir);
+  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, 1);
+  report.renderer = renderer.renderer_name();
+  const std::vector<std::size_t> samples = frame_sample_indices(shown.run.t, options.frame_rate, options.max_frames);
+  char name[32];
+  for (std::size_t f = 0; f < samples.size(); ++f) {
+    const std::size_t k = samples[f];
+    const Image image =
+        render_run_sample(renderer, shown.robot, shown.run, k, options, sample_caption(shown.label, shown.run, k));
+    std::snprintf(name, sizeof name, "frame_%05zu.png", f);
+    write_png(image, frames_dir / name, /*fast=*/true);
+  }
+  report.frame_count = samples.size();
+  encode_video(shown.run, samples.size(), options, out_dir, report);
+}
+
+// On: always. Auto: Cartesian runs of a directory named case3 that holds at least one of the
+// compared controllers' runs. Off: never.
+bool wants_tool_path_figure(const std::filesystem::path& case_dir, const std::string& case_name,
+                            const RunTimeseries& run, const RenderOptions& options) {
+  if (options.tool_path_figure == RenderOptions::Toggle::On) return true;
+  if (options.tool_path_figure == RenderOptions::Toggle::Off || case_name != "case3" || !run.has_tool) return false;
+  bool have_compared = false;
+  for (const std::string& c : options.path_controllers)
+    have_compared = have_compared || !recorded_cycles(case_dir, c).empty();
+  return have_compared;
 }
 
 }  // namespace
@@ -114,204 +184,30 @@ Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, co
   scene.lines.push_back(std::move(desired));
   scene.lines.push_back(std::move(actual));
   Image image = renderer.render(scene, options.camera);
-  caption(image, caption_text);
+  draw_caption(image, caption_text, kCaptionRgb);
   return image;
-}
-
-std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_dir, const RenderOptions& options,
-                                             const std::filesystem::path& out_dir) {
-  struct Entry {
-    std::string controller;
-    int cycle;
-    RunTimeseries run;
-  };
-  std::vector<Entry> entries;
-  for (const std::string& c : options.path_controllers) {
-    const auto cycles = recorded_cycles(case_dir, c);
-    if (cycles.empty()) continue;
-    RunTimeseries run = read_run_timeseries(timeseries_path(case_dir, c, std::nullopt));
-    if (!run.has_tool) throw RenderError(run.file.string() + ": no X/Y/Z tool columns, cannot draw the tool paths");
-    entries.push_back({c, cycles.back(), std::move(run)});
-  }
-  if (entries.empty())
-    throw RenderError("run directory " + case_dir.string() + " has no time series of any of the compared controllers");
-  const double m = options.deviation_magnification;
-  if (!(m > 0.0) || !std::isfinite(m))
-    throw RenderError("deviation magnification must be positive, got " + std::to_string(m));
-
-  // The plane of the desired path (least-squares normal) and the view square-on to it, from the
-  // side away from the robot's base.
-  const RunTimeseries& first = entries.front().run;
-  std::vector<Eigen::Vector3d> desired;
-  for (const auto& p : first.tool_ref) desired.push_back(mm_to_world(p));
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& p : desired) centre += p;
-  centre /= static_cast<double>(desired.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : desired) cov += (p - centre) * (p - centre).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  Eigen::Vector3d normal = eig.eigenvectors().col(0);
-  const Eigen::Vector3d base(0.3, 0.0, 0.3);  // the robot's waist at q1 = 0 (shared geometry)
-  if (normal.dot(centre - base) < 0) normal = -normal;
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - normal.dot(Eigen::Vector3d::UnitZ()) * normal;
-  if (up.norm() < 0.3) up = Eigen::Vector3d::UnitX() - normal.dot(Eigen::Vector3d::UnitX()) * normal;
-  up.normalize();
-  const Eigen::Vector3d right = up.cross(normal);  // screen right when looking along -normal
-  double half_extent = 0.0;
-  for (const auto& p : desired)
-    half_extent = std::max({half_extent, std::abs((p - centre).dot(up)), std::abs((p - centre).dot(right))});
-  half_extent = std::max(half_extent, 0.01);
-
-  Camera cam;
-  cam.fov_y_deg = 20.0;
-  const double view_half = half_extent * 1.75;  // room for the magnified deviation and the labels
-  const double distance = view_half / std::tan(cam.fov_y_deg * 3.14159265358979323846 / 360.0);
-  cam.target = centre;
-  cam.eye = centre + normal * distance;
-  cam.up = up;
-  cam.near_m = distance * 0.5;
-  cam.far_m = distance * 2.0;
-
-  Scene scene;
-  scene.floor.enabled = false;
-  // A 10 mm grid in the plane gives the scale of the magnified deviation.
-  const double grid = 0.010;
-  const int n = static_cast<int>(std::ceil(view_half * 1.4 / grid));
-  for (int i = -n; i <= n; ++i) {
-    const Eigen::Vector3d a = centre + right * (i * grid) - up * (n * grid),
-                          b = centre + right * (i * grid) + up * (n * grid);
-    const Eigen::Vector3d c = centre + up * (i * grid) - right * (n * grid),
-                          d = centre + up * (i * grid) + right * (n * grid);
-    const Eigen::Vector3f grey =
-        (i % 5 == 0) ? Eigen::Vector3f(0.78f, 0.78f, 0.80f) : Eigen::Vector3f(0.90f, 0.90f, 0.92f);
-    scene.lines.push_back({{a, b}, grey, 1.0f, false});
-    scene.lines.push_back({{c, d}, grey, 1.0f, false});
-  }
-  scene.lines.push_back({desired, kDesiredRgb, 2.0f, true});
-  const Eigen::Vector3f colours[] = {{0.85f, 0.10f, 0.10f},
-                                     {0.10f, 0.30f, 0.90f},
-                                     {0.10f, 0.60f, 0.20f},
-                                     {0.60f, 0.20f, 0.70f},
-                                     {0.50f, 0.40f, 0.10f}};
-  std::vector<std::string> legend;
-  for (std::size_t e = 0; e < entries.size(); ++e) {
-    const RunTimeseries& run = entries[e].run;
-    std::vector<Eigen::Vector3d> shown;
-    double max_dev_mm = 0.0;
-    for (std::size_t k = 0; k < run.size(); ++k) {
-      const Eigen::Vector3d r = mm_to_world(run.tool_ref[k]), a = mm_to_world(run.tool_meas[k]);
-      shown.push_back(r + m * (a - r));
-      max_dev_mm = std::max(max_dev_mm, units::mm_from_m((a - r).norm()));
-    }
-    scene.lines.push_back({std::move(shown), colours[e % 5], 2.0f, true});
-    std::string name = entries[e].controller;
-    std::transform(name.begin(), name.end(), name.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-    legend.push_back(name + " (CYCLE " + std::to_string(entries[e].cycle) + "): MAX DEVIATION " +
-                     format("%.4f", max_dev_mm) + " MM");
-  }
-
-  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, options.still_supersample);
-  Image image = renderer.render(scene, cam);
-  const int s = caption_scale(image);
-  const int line_h = 9 * s;
-  int y = 4 * s;
-  label(image, 4 * s, y, "DESIRED PATH (BLACK) AND ACTUAL TOOL PATHS", s, kCaptionRgb);
-  y += line_h;
-  label(image, 4 * s, y, "DEVIATION MAGNIFIED " + format("%g", m) + "X, GRID 10 MM", s, kCaptionRgb);
-  for (std::size_t e = 0; e < legend.size(); ++e) {
-    const Eigen::Vector3f c = colours[e % 5];
-    const Rgb rgb{static_cast<std::uint8_t>(c.x() * 255), static_cast<std::uint8_t>(c.y() * 255),
-                  static_cast<std::uint8_t>(c.z() * 255)};
-    const int ly = image.height - static_cast<int>(legend.size() - e) * line_h - 2 * s;
-    image.fill_rect(3 * s, ly - s, 15 * s, ly + 8 * s, {255, 255, 255});
-    image.fill_rect(4 * s, ly + 2 * s, 12 * s, ly + 5 * s, rgb);
-    label(image, 15 * s, ly, legend[e], s, rgb);
-  }
-  const std::filesystem::path file = out_dir / "square_paths.png";
-  write_png(image, file);
-  return file;
 }
 
 CaseRenderingReport write_case_renderings(const model::RobotModel& model, const std::filesystem::path& case_dir,
                                           const RenderOptions& options) {
   CaseRenderingReport report;
   const std::filesystem::path out_dir = options.out_dir.empty() ? case_dir : options.out_dir;
-  std::string controller = options.controller;
-  if (controller.empty()) {
-    controller = "sfrbfnc";
-    for (const char* candidate : {"sfrbfnc", "sofc", "hfnc", "flc", "pid"}) {
-      if (!recorded_cycles(case_dir, candidate).empty()) {
-        controller = candidate;
-        break;
-      }
-    }
-  }
+  const std::string controller = shown_controller(case_dir, options);
   const std::filesystem::path csv = timeseries_path(case_dir, controller, options.cycle);
   const RunTimeseries run = read_run_timeseries(csv);
   ensure_dir(out_dir);
   const RobotDrawing robot(model);
-  const std::string case_name =
-      std::filesystem::absolute(case_dir).lexically_normal().filename().string().empty()
-          ? std::filesystem::absolute(case_dir).lexically_normal().parent_path().filename().string()
-          : std::filesystem::absolute(case_dir).lexically_normal().filename().string();
-  std::string cycle_text = csv.stem().string();
-  cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
-  const std::string label = case_name + "  " + controller + "  CYCLE " + cycle_text;
+  const std::string case_name = case_name_of(case_dir);
+  const ShownRun shown{robot, run, run_label(case_name, controller, csv)};
 
-  if (options.stills) {
-    GlSceneRenderer still_renderer(options.surface_factory, options.width, options.height, options.still_supersample);
-    report.renderer = still_renderer.renderer_name();
-    const std::pair<std::size_t, const char*> stills[] = {{0, "still_start.png"}, {run.size() - 1, "still_end.png"}};
-    for (const auto& [k, name] : stills) {
-      const Image image =
-          render_run_sample(still_renderer, robot, run, k, options, label + "  T = " + format("%.3f", run.t[k]) + " S");
-      write_png(image, out_dir / name);
-      report.files.push_back(out_dir / name);
-    }
-  }
-
+  if (options.stills) write_stills(shown, options, out_dir, report);
   if (options.frames) {
-    const std::filesystem::path frames_dir = out_dir / "frames";
-    ensure_dir(frames_dir);
-    clear_frames(frames_dir);
-    GlSceneRenderer frame_renderer(options.surface_factory, options.width, options.height, 1);
-    report.renderer = frame_renderer.renderer_name();
-    const std::vector<std::size_t> samples = frame_sample_indices(run.t, options.frame_rate, options.max_frames);
-    char name[32];
-    for (std::size_t f = 0; f < samples.size(); ++f) {
-      const std::size_t k = samples[f];
-      const Image image =
-          render_run_sample(frame_renderer, robot, run, k, options, label + "  T = " + format("%.3f", run.t[k]) + " S");
-      std::snprintf(name, sizeof name, "frame_%05zu.png", f);
-      write_png(image, frames_dir / name, /*fast=*/true);
-    }
-    report.frame_count = samples.size();
-    if (!options.video) {
-      report.video_status = "disabled";
-    } else if (!ffmpeg_on_path()) {
-      report.video_status = "ffmpeg not on PATH, no video";
-    } else {
-      // The playback rate that makes the video real time for the frames actually chosen.
-      const double duration = run.t.back() - run.t.front();
-      const double rate = duration > 0.0 ? static_cast<double>(samples.size() - 1) / duration : options.frame_rate;
-      encode_mp4(frames_dir, rate, out_dir / "motion.mp4");
-      report.files.push_back(out_dir / "motion.mp4");
-      report.video_status = "written";
-    }
+    write_frames(shown, options, out_dir, report);
   } else {
     report.video_status = "no frames requested";
   }
-
-  const bool tool_figure =
-      options.tool_path_figure == RenderOptions::Toggle::On ||
-      (options.tool_path_figure == RenderOptions::Toggle::Auto && case_name == "case3" && run.has_tool);
-  // In Auto mode the comparison figure needs at least one of the compared controllers' runs.
-  bool have_compared = false;
-  for (const std::string& c : options.path_controllers)
-    have_compared = have_compared || !recorded_cycles(case_dir, c).empty();
-  const bool wanted = options.tool_path_figure == RenderOptions::Toggle::On || have_compared;
-  if (tool_figure && wanted) report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
+  if (wants_tool_path_figure(case_dir, case_name, run, options))
+    report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
   return report;
 }
 

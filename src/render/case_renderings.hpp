@@ -70,8 +70,4 @@ std::vector<std::size_t> frame_sample_indices(const std::vector<double>& t, doub
 Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, const RunTimeseries& run, std::size_t k,
                         const RenderOptions& options, const std::string& caption);
 
-/// square_paths.png for the runs found in case_dir; returns the file written.
-std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_dir, const RenderOptions& options,
-                                             const std::filesystem::path& out_dir);
-
 }  // namespace armbench::render

@@ -6,10 +6,13 @@
 #include <fstream>
 #include <map>
 
+#include "experiment/results_format.hpp"
 #include "render/render_error.hpp"
 
 namespace armbench::render {
 namespace {
+
+namespace fmt = armbench::experiment;  // the results format: file and column names
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> cells;
@@ -23,6 +26,105 @@ std::vector<std::string_view> split(std::string_view line) {
   return cells;
 }
 
+// Where each column this reader draws sits in the header.
+struct ColumnIndex {
+  std::vector<std::string> header;  ///< owned copies: the line buffer is reused for the data rows
+  std::size_t t = 0;
+  std::array<std::optional<std::size_t>, kNumJoints> ref, meas;
+  std::array<std::optional<std::size_t>, 3> tool_ref, tool_meas;
+  bool has_tool = false;
+};
+
+// The header line's columns: t required, J<i>_ref/J<i>_meas in pairs (at least one joint),
+// X/Y/Z _ref/_meas all or none.
+ColumnIndex index_columns(const std::filesystem::path& csv, const std::string& line) {
+  ColumnIndex c;
+  std::map<std::string, std::size_t, std::less<>> column;
+  for (std::string_view cell : split(line)) c.header.emplace_back(cell);
+  for (std::size_t i = 0; i < c.header.size(); ++i) column.emplace(c.header[i], i);
+  auto find = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto it = column.find(name);
+    if (it == column.end()) return std::nullopt;
+    return it->second;
+  };
+  const auto t = find(std::string(fmt::kTimeColumn));
+  if (!t) throw RenderError(csv.string() + ":1: missing column '" + std::string(fmt::kTimeColumn) + "'");
+  c.t = *t;
+  bool any_joint = false;
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    c.ref[j] = find(fmt::column_name(kJointLabels[j], fmt::kReferenceSuffix));
+    c.meas[j] = find(fmt::column_name(kJointLabels[j], fmt::kMeasuredSuffix));
+    if (c.ref[j].has_value() != c.meas[j].has_value())
+      throw RenderError(csv.string() + ":1: column " +
+                        fmt::column_name(kJointLabels[j], c.ref[j] ? fmt::kMeasuredSuffix : fmt::kReferenceSuffix) +
+                        " is missing");
+    any_joint = any_joint || c.meas[j].has_value();
+  }
+  if (!any_joint) throw RenderError(csv.string() + ":1: missing column 'J1_meas' (no joint columns at all)");
+  int tool_cols = 0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    c.tool_ref[a] = find(fmt::column_name(fmt::kToolAxes[a], fmt::kReferenceSuffix));
+    c.tool_meas[a] = find(fmt::column_name(fmt::kToolAxes[a], fmt::kMeasuredSuffix));
+    tool_cols += c.tool_ref[a].has_value() + c.tool_meas[a].has_value();
+  }
+  if (tool_cols != 0 && tool_cols != 6)
+    throw RenderError(csv.string() +
+                      ":1: incomplete tool columns (need all of X_ref,X_meas,Y_ref,Y_meas,Z_ref,Z_meas)");
+  c.has_tool = tool_cols == 6;
+  return c;
+}
+
+// One data row's cells as finite numbers; errors name the file, line and column.
+class RowReader {
+ public:
+  RowReader(const std::filesystem::path& csv, const ColumnIndex& columns, std::size_t line_no,
+            const std::vector<std::string_view>& cells)
+      : csv_(csv), columns_(columns), line_no_(line_no), cells_(cells) {}
+
+  double number(std::size_t col) const {
+    double v = 0.0;
+    const std::string_view cell = cells_[col];
+    const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v))
+      throw RenderError(csv_.string() + ":" + std::to_string(line_no_) + ": column '" + columns_.header[col] +
+                        "': not a finite number: '" + std::string(cell) + "'");
+    return v;
+  }
+
+ private:
+  const std::filesystem::path& csv_;
+  const ColumnIndex& columns_;
+  std::size_t line_no_;
+  const std::vector<std::string_view>& cells_;
+};
+
+void append_row(const ColumnIndex& c, const RowReader& row, RunTimeseries& run) {
+  run.t.push_back(row.number(c.t));
+  JointRow ref{}, meas{};
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    if (c.meas[j]) {
+      ref[j] = row.number(*c.ref[j]);
+      meas[j] = row.number(*c.meas[j]);
+    }
+  }
+  run.q_ref.push_back(ref);
+  run.q_meas.push_back(meas);
+  if (!run.has_tool) return;
+  std::array<double, 3> r{}, m{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    r[a] = row.number(*c.tool_ref[a]);
+    m[a] = row.number(*c.tool_meas[a]);
+  }
+  run.tool_ref.push_back(r);
+  run.tool_meas.push_back(m);
+}
+
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string list;
+  for (const std::string& s : items) list += (list.empty() ? "" : ", ") + s;
+  return list;
+}
+
 }  // namespace
 
 RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
@@ -33,80 +135,18 @@ RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
   std::string line;
   if (!std::getline(in, line)) throw RenderError(csv.string() + ": empty file, expected a header line");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::map<std::string, std::size_t, std::less<>> column;
-  std::vector<std::string> header;  // owned copies: `line` is reused for the data rows
-  for (std::string_view cell : split(line)) header.emplace_back(cell);
-  for (std::size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
-  auto find = [&](const std::string& name, bool required) -> std::optional<std::size_t> {
-    const auto it = column.find(name);
-    if (it == column.end()) {
-      if (required) throw RenderError(csv.string() + ":1: missing column '" + name + "'");
-      return std::nullopt;
-    }
-    return it->second;
-  };
-  const std::size_t t_col = *find("t", true);
-  std::array<std::optional<std::size_t>, kNumJoints> ref_col, meas_col;
-  bool any_joint = false;
-  for (std::size_t j = 0; j < kNumJoints; ++j) {
-    const std::string label(kJointLabels[j]);
-    ref_col[j] = find(label + "_ref", false);
-    meas_col[j] = find(label + "_meas", false);
-    if (ref_col[j].has_value() != meas_col[j].has_value())
-      throw RenderError(csv.string() + ":1: column " + label + (ref_col[j] ? "_meas" : "_ref") + " is missing");
-    any_joint = any_joint || meas_col[j].has_value();
-  }
-  if (!any_joint) throw RenderError(csv.string() + ":1: missing column 'J1_meas' (no joint columns at all)");
-  std::array<std::optional<std::size_t>, 3> tref_col, tmeas_col;
-  const char* axes[3] = {"X", "Y", "Z"};
-  int tool_cols = 0;
-  for (std::size_t a = 0; a < 3; ++a) {
-    tref_col[a] = find(std::string(axes[a]) + "_ref", false);
-    tmeas_col[a] = find(std::string(axes[a]) + "_meas", false);
-    tool_cols += tref_col[a].has_value() + tmeas_col[a].has_value();
-  }
-  if (tool_cols != 0 && tool_cols != 6)
-    throw RenderError(csv.string() +
-                      ":1: incomplete tool columns (need all of X_ref,X_meas,Y_ref,Y_meas,Z_ref,Z_meas)");
-  run.has_tool = tool_cols == 6;
-
+  const ColumnIndex columns = index_columns(csv, line);
+  run.has_tool = columns.has_tool;
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto cells = split(line);
-    if (cells.size() != header.size())
+    if (cells.size() != columns.header.size())
       throw RenderError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
-                        " cells, the header has " + std::to_string(header.size()));
-    auto number = [&](std::size_t col) {
-      double v = 0.0;
-      const std::string_view cell = cells[col];
-      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v))
-        throw RenderError(csv.string() + ":" + std::to_string(line_no) + ": column '" + header[col] +
-                          "': not a finite number: '" + std::string(cell) + "'");
-      return v;
-    };
-    run.t.push_back(number(t_col));
-    JointRow ref{}, meas{};
-    for (std::size_t j = 0; j < kNumJoints; ++j) {
-      if (meas_col[j]) {
-        ref[j] = number(*ref_col[j]);
-        meas[j] = number(*meas_col[j]);
-      }
-    }
-    run.q_ref.push_back(ref);
-    run.q_meas.push_back(meas);
-    if (run.has_tool) {
-      std::array<double, 3> r{}, m{};
-      for (std::size_t a = 0; a < 3; ++a) {
-        r[a] = number(*tref_col[a]);
-        m[a] = number(*tmeas_col[a]);
-      }
-      run.tool_ref.push_back(r);
-      run.tool_meas.push_back(m);
-    }
+                        " cells, the header has " + std::to_string(columns.header.size()));
+    append_row(columns, RowReader(csv, columns, line_no, cells), run);
   }
   if (run.t.empty()) throw RenderError(csv.string() + ": no data rows after the header");
   return run;
@@ -116,16 +156,9 @@ std::vector<int> recorded_cycles(const std::filesystem::path& case_dir, const st
   std::vector<int> cycles;
   std::error_code ec;
   if (!std::filesystem::is_directory(case_dir, ec)) return cycles;
-  const std::string prefix = "timeseries_" + controller + "_c";
   for (const auto& entry : std::filesystem::directory_iterator(case_dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() <= prefix.size() + 4 || name.compare(0, prefix.size(), prefix) != 0 ||
-        name.compare(name.size() - 4, 4, ".csv") != 0)
-      continue;
-    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - 4);
-    int n = 0;
-    const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (res.ec == std::errc() && res.ptr == digits.data() + digits.size()) cycles.push_back(n);
+    if (const auto cycle = fmt::timeseries_cycle(entry.path().filename().string(), controller))
+      cycles.push_back(*cycle);
   }
   std::sort(cycles.begin(), cycles.end());
   return cycles;
@@ -138,22 +171,23 @@ std::filesystem::path timeseries_path(const std::filesystem::path& case_dir, con
     throw RenderError("run directory " + case_dir.string() + " does not exist or is not a directory");
   const std::vector<int> cycles = recorded_cycles(case_dir, controller);
   if (cycles.empty()) {
-    std::string present;
+    std::vector<std::string> present;
     for (const auto& entry : std::filesystem::directory_iterator(case_dir, ec)) {
       const std::string name = entry.path().filename().string();
-      if (name.rfind("timeseries_", 0) == 0) present += (present.empty() ? "" : ", ") + name;
+      if (name.rfind(fmt::kTimeseriesPrefix, 0) == 0) present.push_back(name);
     }
-    throw RenderError("run directory " + case_dir.string() + " has no timeseries_" + controller +
-                      "_c<N>.csv (time series present: " + (present.empty() ? "none" : present) + ")");
+    throw RenderError("run directory " + case_dir.string() + " has no " + std::string(fmt::kTimeseriesPrefix) +
+                      controller + "_c<N>.csv (time series present: " +
+                      (present.empty() ? "none" : comma_list(present)) + ")");
   }
   const int chosen = cycle.value_or(cycles.back());
   if (std::find(cycles.begin(), cycles.end(), chosen) == cycles.end()) {
-    std::string list;
-    for (int c : cycles) list += (list.empty() ? "" : ", ") + std::to_string(c);
+    std::vector<std::string> list;
+    for (int c : cycles) list.push_back(std::to_string(c));
     throw RenderError("run directory " + case_dir.string() + " has no cycle " + std::to_string(chosen) + " of " +
-                      controller + " (recorded cycles: " + list + ")");
+                      controller + " (recorded cycles: " + comma_list(list) + ")");
   }
-  return case_dir / ("timeseries_" + controller + "_c" + std::to_string(chosen) + ".csv");
+  return case_dir / fmt::timeseries_file_name(controller, chosen);
 }
 
 }  // namespace armbench::render

@@ -1,5 +1,6 @@
 #include "render/text_overlay.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 
@@ -89,6 +90,18 @@ int draw_text(Image& image, int x, int y, std::string_view text, int scale, Rgb 
     x += kAdvance * scale;
   }
   return x;
+}
+
+int caption_scale(const Image& image) { return std::max(1, image.height / 240); }
+
+void draw_label(Image& image, int x, int y, std::string_view text, int s, Rgb colour) {
+  image.fill_rect(x - s, y - s, x + text_width(text, s), y + 8 * s, {255, 255, 255});
+  draw_text(image, x, y, text, s, colour);
+}
+
+void draw_caption(Image& image, std::string_view text, Rgb colour) {
+  const int s = caption_scale(image);
+  draw_label(image, 4 * s, 4 * s, text, s, colour);
 }
 
 }  // namespace armbench::render

@@ -17,4 +17,11 @@ int draw_text(Image& image, int x, int y, std::string_view text, int scale, Rgb 
 /// Width in pixels of `text` drawn at `scale`.
 int text_width(std::string_view text, int scale);
 
+/// The text scale of captions and legends: one font pixel per 240 image rows (at least 1).
+int caption_scale(const Image& image);
+/// Text on a white box, so it stays legible over lines and the robot.
+void draw_label(Image& image, int x, int y, std::string_view text, int scale, Rgb colour);
+/// A caption in the image's top-left corner at caption_scale, in `colour`.
+void draw_caption(Image& image, std::string_view text, Rgb colour);
+
 }  // namespace armbench::render
