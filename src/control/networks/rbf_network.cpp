@@ -86,8 +86,9 @@ std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept
 void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
   const double* w = learned_.theta.data();
   const double* sigma = w + s_ * n_ + s_ * m_;
-  const auto n = static_cast<Eigen::Index>(n_);
-  A.setZero(n, n);
+  // Accumulated in a plain array (the lower triangle, row-major): the sum runs over every neuron
+  // for n (n + 1) / 2 entries, and Eigen's dynamic-size element access costs more than the FMA.
+  double lower[kMaxNetworkOutputs * kMaxNetworkOutputs] = {};
   double hh = 0.0;
   const bool all = params_.train == RbfnTrain::All;  // weights only: G has no centre/width columns
   for (std::size_t i = 0; i < s_; ++i) {
@@ -98,13 +99,16 @@ void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
     if (!all) continue;
     const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
     const double* wi = w + i * n_;
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index k = 0; k <= j; ++k) A(j, k) += wi[j] * wi[k] * ci;
+    for (std::size_t j = 0; j < n_; ++j)
+      for (std::size_t k = 0; k <= j; ++k) lower[j * kMaxNetworkOutputs + k] += wi[j] * wi[k] * ci;
   }
+  const auto n = static_cast<Eigen::Index>(n_);
+  A.resize(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    A(j, j) += hh;
+    double* row = lower + j * kMaxNetworkOutputs;
+    row[j] += hh;
     for (Eigen::Index k = 0; k <= j; ++k) {
-      A(j, k) *= gain * gain * slope_[j] * slope_[k];
+      A(j, k) = row[k] * (gain * gain * slope_[j] * slope_[k]);
       A(k, j) = A(j, k);
     }
   }
@@ -138,18 +142,44 @@ void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) c
 }
 
 bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
-  apply_transpose(gain, y.data(), candidate_.data());
-  if (params_.train == RbfnTrain::Weights)  // reading R8 "weights": eq. 7 only, centres and widths kept
-    for (std::size_t k = s_ * n_; k < num_parameters(); ++k) candidate_[static_cast<Eigen::Index>(k)] = 0.0;
-  const Eigen::VectorXd& theta = learned_.theta;
-  const auto P = theta.size();
-  const auto width_begin = static_cast<Eigen::Index>(s_ * n_ + s_ * m_);
+  // candidate = theta + G^T y (eqs. 11-13) in one pass: the structured product of apply_transpose
+  // (eqs. 7-9) added as it is formed, with the same operations in the same order.
+  const double* w = learned_.theta.data();
+  const double* z = w + s_ * n_;
+  const double* sigma = z + s_ * m_;
+  double* cw = candidate_.data();
+  double* cz = cw + s_ * n_;
+  double* csigma = cz + s_ * m_;
+  double sy[kMaxNetworkOutputs];
+  for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
+  const bool all = params_.train == RbfnTrain::All;  // reading R8 "weights": centres and widths kept
+  const double* x = x_.data();
   bool finite = true;
-  for (Eigen::Index k = 0; k < P; ++k) {
-    double v = theta[k] + candidate_[k];                       // eqs. 11-13
-    if (k >= width_begin) v = std::max(v, params_.min_width);  // widths stay positive
-    finite = finite && std::isfinite(v);
-    candidate_[k] = v;
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    const double* wi = w + i * n_;
+    double gi = 0.0;
+    for (std::size_t j = 0; j < n_; ++j) {
+      const double v = wi[j] + sy[j] * hi;  // eq. 7 + eq. 11
+      finite = finite && std::isfinite(v);
+      cw[i * n_ + j] = v;
+      gi += wi[j] * sy[j];
+    }
+    const double* zi = z + i * m_;
+    if (!all) {
+      for (std::size_t k = 0; k < m_; ++k) cz[i * m_ + k] = zi[k];
+      csigma[i] = sigma[i];
+      continue;
+    }
+    const double a = gi * hi / (sigma[i] * sigma[i]);
+    for (std::size_t k = 0; k < m_; ++k) {
+      const double v = zi[k] + a * (x[k] - zi[k]);  // eq. 8 + eq. 12
+      finite = finite && std::isfinite(v);
+      cz[i * m_ + k] = v;
+    }
+    const double v = std::max(sigma[i] + a * d2_[static_cast<Eigen::Index>(i)] / sigma[i], params_.min_width);
+    finite = finite && std::isfinite(v);  // eq. 9 + eq. 13, widths kept >= min_width
+    csigma[i] = v;
   }
   return finite;
 }
