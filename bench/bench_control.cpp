@@ -1,6 +1,8 @@
 // Benchmarks of the controller core (run: build/<dir>/bench/bench_control).
 //   BM_ControllerUpdate/<kind>: one full update() of the 6-joint controller (5 paper joints +
 //     J6 PID) on a moving input stream; sfrbfnc includes FLC + SOFC + 40-neuron RBFN + LM.
+//   BM_ControllerUpdate_CaseReadings: the same sfrbfnc update under the case files' network readings
+//     (docs/readings.md: SI inputs, LM on the output weights only, mu >= 0.01, fuzzy residual).
 //   BM_LmStep_*: the same LM step for the 10-40-5 RBFN (640 parameters, 5 residuals) in three
 //     forms side by side: the network's structured push-through step (what update() runs), the
 //     dense push-through J^T (J J^T + mu I)^-1 v, and the textbook (J^T J + mu I)^-1 J^T v.
@@ -47,6 +49,25 @@ void BM_ControllerUpdate(benchmark::State& state) {
   }
   state.SetLabel(std::string(to_string(kind)));
 }
+void BM_ControllerUpdate_CaseReadings(benchmark::State& state) {
+  ControllerConfig cfg;
+  cfg.kind = ControllerKind::Sfrbfnc;
+  cfg.rbfn.input_units = RbfnInputUnits::Si;
+  cfg.rbfn.residual = RbfnResidual::Fuzzy;
+  cfg.rbfn.train = RbfnTrain::Weights;
+  cfg.rbfn.mu_min = 0.01;
+  auto c = make_controller(cfg);
+  std::array<double, 6> r{}, y{}, u{};
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    stream_sample(k, r, y);
+    c->update(k, r, y, u);
+    benchmark::DoNotOptimize(u.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_ControllerUpdate_CaseReadings);
+
 BENCHMARK(BM_ControllerUpdate)
     ->Arg(static_cast<int>(ControllerKind::Sfrbfnc))
     ->Arg(static_cast<int>(ControllerKind::Sofc))

@@ -77,6 +77,44 @@ void HealthRecorder::end_cycle(const control::NetworkState& network, const std::
   for (std::size_t i = P >= hidden_ ? P - hidden_ : P; i < P; ++i) widths_.push_back(network.theta[static_cast<Eigen::Index>(i)]);
 }
 
+// H5, H6: the compensation's change from the first cycle to the last, its variation and size.
+void HealthRecorder::output_figures(HealthFigures& h) const {
+  if (cycles_.empty()) return;
+  const std::vector<double>& first = cycles_.front();
+  const std::vector<double>& last = cycles_.back();
+  double d2 = 0.0;
+  for (std::size_t k = 0; k < last.size() && k < first.size(); ++k) d2 += (last[k] - first[k]) * (last[k] - first[k]);
+  h.change_first_last = last.empty() ? 0.0 : std::sqrt(d2 / static_cast<double>(last.size()));
+  const std::size_t K = joints_ > 0 ? last.size() / joints_ : 0;
+  for (std::size_t j = 0; j < joints_ && K > 0; ++j) {
+    double sum = 0.0, sum2 = 0.0;
+    for (std::size_t k = 0; k < K; ++k) {
+      sum += last[k * joints_ + j];
+      sum2 += last[k * joints_ + j] * last[k * joints_ + j];
+    }
+    const double mean = sum / static_cast<double>(K), rms = std::sqrt(sum2 / static_cast<double>(K));
+    const double var = std::max(0.0, sum2 / static_cast<double>(K) - mean * mean);
+    h.rms_last += rms / static_cast<double>(joints_);
+    h.variation_last += (rms > 0.0 ? std::sqrt(var) / rms : 0.0) / static_cast<double>(joints_);
+  }
+}
+
+// S1, S2: pinned consequents after the last cycle, the table's change in the second and last cycle.
+void HealthRecorder::table_figures(HealthFigures& h) const {
+  if (tables_.empty()) return;
+  std::size_t pinned = 0, total = 0;
+  for (const control::RuleTable& t : tables_.back())
+    for (const auto& row : t)
+      for (double v : row) {
+        ++total;
+        pinned += std::abs(v) >= consequent_limit_ * (1.0 - 1e-9) ? 1 : 0;
+      }
+  h.pinned_consequents = total > 0 ? static_cast<double>(pinned) / static_cast<double>(total) : 0.0;
+  if (tables_.size() < 2) return;
+  h.table_change_first = max_table_difference(tables_[1], tables_[0]);
+  h.table_change_last = max_table_difference(tables_.back(), tables_[tables_.size() - 2]);
+}
+
 HealthFigures HealthRecorder::figures() const {
   HealthFigures h;
   h.has_network = network_;
@@ -87,39 +125,8 @@ HealthFigures HealthRecorder::figures() const {
   h.mu_final = mu_final_;
   h.min_width = widths_.empty() ? 0.0 : *std::min_element(widths_.begin(), widths_.end());
   for (double w : widths_) h.widths_at_min += w <= min_width_ * (1.0 + 1e-9) ? 1 : 0;
-  if (!cycles_.empty()) {
-    const std::vector<double>& first = cycles_.front();
-    const std::vector<double>& last = cycles_.back();
-    double d2 = 0.0;
-    for (std::size_t k = 0; k < last.size() && k < first.size(); ++k) d2 += (last[k] - first[k]) * (last[k] - first[k]);
-    h.change_first_last = last.empty() ? 0.0 : std::sqrt(d2 / static_cast<double>(last.size()));
-    const std::size_t K = joints_ > 0 ? last.size() / joints_ : 0;
-    for (std::size_t j = 0; j < joints_ && K > 0; ++j) {
-      double sum = 0.0, sum2 = 0.0;
-      for (std::size_t k = 0; k < K; ++k) {
-        sum += last[k * joints_ + j];
-        sum2 += last[k * joints_ + j] * last[k * joints_ + j];
-      }
-      const double mean = sum / static_cast<double>(K), rms = std::sqrt(sum2 / static_cast<double>(K));
-      const double var = std::max(0.0, sum2 / static_cast<double>(K) - mean * mean);
-      h.rms_last += rms / static_cast<double>(joints_);
-      h.variation_last += (rms > 0.0 ? std::sqrt(var) / rms : 0.0) / static_cast<double>(joints_);
-    }
-  }
-  if (!tables_.empty()) {
-    std::size_t pinned = 0, total = 0;
-    for (const control::RuleTable& t : tables_.back())
-      for (const auto& row : t)
-        for (double v : row) {
-          ++total;
-          pinned += std::abs(v) >= consequent_limit_ * (1.0 - 1e-9) ? 1 : 0;
-        }
-    h.pinned_consequents = total > 0 ? static_cast<double>(pinned) / static_cast<double>(total) : 0.0;
-  }
-  if (tables_.size() >= 2) {
-    h.table_change_first = max_table_difference(tables_[1], tables_[0]);
-    h.table_change_last = max_table_difference(tables_.back(), tables_[tables_.size() - 2]);
-  }
+  output_figures(h);
+  table_figures(h);
   return h;
 }
 

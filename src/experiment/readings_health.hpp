@@ -47,6 +47,9 @@ class HealthRecorder {
   HealthFigures figures() const;
 
  private:
+  void output_figures(HealthFigures& h) const;
+  void table_figures(HealthFigures& h) const;
+
   std::size_t joints_, hidden_;
   bool network_;
   double bound_, mu_max_, min_width_, consequent_limit_;

@@ -14,6 +14,7 @@
 #include "experiment/controller_yaml.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/readings_health.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/reference.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
@@ -187,10 +188,13 @@ std::size_t run_readings(const ReadingsOptions& opt) {
   }
   run_all(rows, static_cast<int>(cycles), base, opt.jobs, opt.quiet);
   StagingDir staging(opt.out);
-  write_file_atomically(staging.path() / "readings.csv", csv_text(rows));
-  write_file_atomically(staging.path() / "readings.md", markdown_text(rows, opt.file, static_cast<int>(cycles)));
+  write_file_atomically(staging.path() / kReadingsCsvFileName, csv_text(rows));
+  write_file_atomically(staging.path() / kReadingsMarkdownFileName,
+                        markdown_text(rows, opt.file, static_cast<int>(cycles)));
   for (const Row& r : rows)
-    if (r.trace) write_file_atomically(staging.path() / ("network_" + r.id + "_" + r.candidate + ".csv"), r.trace_csv);
+    if (r.trace)
+      write_file_atomically(staging.path() / (std::string(kReadingsTracePrefix) + r.id + "_" + r.candidate + ".csv"),
+                            r.trace_csv);
   staging.commit();
   return rows.size();
 }

@@ -28,6 +28,12 @@ inline constexpr std::string_view kPaperComparisonFileName = "paper_comparison.c
 inline constexpr std::string_view kClaimsFileName = "claims.csv";
 inline constexpr std::string_view kResultsReadmeFileName = "README.md";
 
+// ---- the readings comparison (armbench readings, results/readings/) ----
+inline constexpr std::string_view kReadingsCsvFileName = "readings.csv";
+inline constexpr std::string_view kReadingsMarkdownFileName = "readings.md";
+/// network_<reading>_<candidate>.csv: the traced candidates' network per sample (scripts/plot_readings).
+inline constexpr std::string_view kReadingsTracePrefix = "network_";
+
 /// learned_<controller>.txt: the learned state after the reported cycle (what later cases load).
 std::string learned_state_file_name(const std::string& controller);
 /// learned_<controller>_final.txt: after the last cycle of a long run.

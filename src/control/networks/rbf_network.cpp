@@ -63,6 +63,10 @@ void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, doub
     const double* wi = w + i * n_;
     for (std::size_t j = 0; j < n_; ++j) O[j] += wi[j] * hi;  // O_j = sum_i w_ij h_i, eq. 3
   }
+  output_layer(O, u_out);
+}
+
+void RbfNetwork::output_layer(const double* O, double* u_out) const noexcept {
   if (params_.output_layer == RbfnOutputLayer::Linear) {
     for (std::size_t j = 0; j < n_; ++j) u_out[j] = O[j];  // eq. 3's linear output neurons
     return;
@@ -185,7 +189,20 @@ bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
 }
 
 bool RbfNetwork::evaluate_candidate(std::span<double> u_candidate) const noexcept {
-  forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
+  if (params_.train == RbfnTrain::Weights) {
+    // Centres and widths are those of the last evaluate(), so are the Gaussians h_i: only
+    // O_j = sum_i w_ij h_i is recomputed (the same sums in the same order as forward()).
+    double* O = O_c_.data();
+    const double* w = candidate_.data();
+    for (std::size_t j = 0; j < n_; ++j) O[j] = 0.0;
+    for (std::size_t i = 0; i < s_; ++i) {
+      const double hi = h_[static_cast<Eigen::Index>(i)];
+      for (std::size_t j = 0; j < n_; ++j) O[j] += w[i * n_ + j] * hi;
+    }
+    output_layer(O, u_candidate.data());
+  } else {
+    forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
+  }
   for (std::size_t j = 0; j < n_; ++j)
     if (!std::isfinite(u_candidate[j])) return false;
   return true;

@@ -83,6 +83,8 @@ class RbfNetwork {
  private:
   // Forward pass with parameters p at input x_; writes h, d2, O, u (u_out) and optionally s.
   void forward(const double* p, double* h, double* d2, double* O, double* u_out) const noexcept;
+  // u = U tanh(O / U), or O (rbfn.output_layer linear).
+  void output_layer(const double* O, double* u_out) const noexcept;
 
   std::size_t m_, s_, n_;
   RbfnParams params_;
