@@ -72,7 +72,7 @@ add_library(armbench_rt_core STATIC
 target_include_directories(armbench_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armbench_rt_core
   PUBLIC armbench_pci8136_api armbench_common
-  PRIVATE armbench_yaml armbench_model armbench_warnings)
+  PRIVATE armbench_yaml armbench_model armbench_results_format armbench_warnings)
 
 if(NOT TARGET armbench_case)
   message(STATUS "hw: armbench_case not present yet, armbench-rt skipped")

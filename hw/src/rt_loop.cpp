@@ -25,6 +25,20 @@ void record_cycle(experiment::CycleRecord& record, control::Controller& controll
   record.network.push_back(network);
 }
 
+// The first reading seeds the encoder-jump check; the first deadline is one period away.
+// The encoder-jump bound uses the longest time two samples can be apart: from the START of the
+// previous read to the END of this one (a preemption inside a read must not look like a jump).
+// Returns when this first read started; a card error becomes the result's trip.
+long long read_first_sample(Pci8136Hardware& hw, Supervisor& supervisor, JointReadings& in, LoopResult& result) {
+  const long long read_start = monotonic_ns();
+  if ((result.card_error = hw.read(in)) != ERR_NoError) {
+    result.trip = card_trip(0, result.card_error);
+  } else {
+    supervisor.start(in);
+  }
+  return read_start;
+}
+
 }  // namespace
 
 LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
@@ -38,15 +52,7 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
   experiment::JointSample command{};
   int consecutive_overruns = 0;
 
-  // The first reading seeds the encoder-jump check; the first deadline is one period away.
-  // The encoder-jump bound uses the longest time two samples can be apart: from the START of the
-  // previous read to the END of this one (a preemption inside a read must not look like a jump).
-  long long previous_read_start = monotonic_ns();
-  if ((result.card_error = hw.read(in)) != ERR_NoError) {
-    result.trip = card_trip(0, result.card_error);
-  } else {
-    supervisor.start(in);
-  }
+  long long previous_read_start = read_first_sample(hw, supervisor, in, result);
   long long deadline = monotonic_ns() + period_ns;
 
   for (std::size_t k = 0; k < reference.size() && !result.trip.active(); ++k) {

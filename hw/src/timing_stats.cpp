@@ -6,6 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "experiment/results_format.hpp"
+
 namespace armbench::hw {
 
 TimingRecorder::TimingRecorder(std::size_t capacity, std::int64_t nominal_period_ns)
@@ -86,7 +88,7 @@ void TimingRecorder::write_summary_csv(const std::filesystem::path& file) const 
   const TimingSummary t = summary();
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << "quantity,unit,samples,mean,std,min,max,p99,overruns\n";
+  out << experiment::kTimingHeader << "\n";
   row(out, "period", t.period, t.overruns);
   row(out, "period_jitter_abs", t.jitter, t.overruns);
   row(out, "wake_latency", t.latency, t.overruns);
@@ -97,7 +99,7 @@ void TimingRecorder::write_summary_csv(const std::filesystem::path& file) const 
 void TimingRecorder::write_cycles_csv(const std::filesystem::path& file) const {
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << "cycle,t_wake_s,period_us,wake_latency_us,execution_us,overrun\n";
+  out << experiment::kTimingCyclesHeader << "\n";
   char buf[128];
   for (std::size_t k = 0; k < count_; ++k) {
     const double period = k > 0 ? (wake_[k] - wake_[k - 1]) / 1e3 : 0.0;

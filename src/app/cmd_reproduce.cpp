@@ -28,6 +28,82 @@ struct ReproduceArgs {
   int jobs = 2;
 };
 
+// The summary on stdout: simulated and wall time per case, then each claim's verdict.
+void print_summary(const experiment::ReproduceResult& r, int jobs) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
+                r.cases.size(), r.simulated_time_s, r.wall_time_s,
+                r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, jobs);
+  std::cout << line;
+  for (const auto& c : r.cases) {
+    std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
+                  c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
+                  c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
+    std::cout << line;
+  }
+  for (const auto& c : r.report.claims) {
+    std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
+              << " (" << c.numbers << ")\n";
+  }
+}
+
+// Every case's pictures; a failed rendering keeps every number but is not a success.
+int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  int status = 0;
+#ifdef ARMBENCH_HAVE_RENDER
+  for (const auto& c : r.cases) {
+    try {
+      const auto model = model::load_urdf(
+          experiment::load_case(std::filesystem::path(a.experiments) / (c.case_name + ".yaml")).urdf.string());
+      render::RenderOptions ro;
+      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+      render::write_case_renderings(model, c.dir, ro);
+    } catch (const std::exception& e) {
+      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+      status = armbench::app::kExitRenderFailed;
+    }
+  }
+#else
+  (void)r;
+  (void)a;
+#endif
+  return status;
+}
+
+void write_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  std::vector<experiment::CaseMetrics> cm;
+  for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
+  experiment::write_file_atomically(a.write_thresholds, experiment::make_thresholds_yaml(cm, a.margin, a.floor));
+  std::cout << "wrote " << a.write_thresholds << "\n";
+}
+
+// The bounds table on stdout; the number of bounds exceeded.
+int check_thresholds(const experiment::Thresholds& thresholds, const experiment::ReproduceResult& r) {
+  int failed = 0;
+  for (const auto& c : r.cases)
+    failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, std::cout);
+  if (failed > 0) std::cout << "regression: " << failed << " bound(s) exceeded\n";
+  return failed;
+}
+
+int run_reproduce(const ReproduceArgs& a) {
+  std::optional<experiment::Thresholds> thresholds;
+  if (!a.check_thresholds.empty()) thresholds = experiment::load_thresholds(a.check_thresholds);
+  experiment::ReproduceOptions o;
+  o.experiments_dir = a.experiments;
+  o.out = a.out;
+  o.quiet = a.quiet;
+  o.jobs = a.jobs;
+  o.command_line = "armbench reproduce --out " + a.out;
+  const experiment::ReproduceResult r = experiment::run_reproduction(o);
+  print_summary(r, a.jobs);
+  const int render_status = a.no_render ? 0 : render_cases(r, a);
+  if (!a.write_thresholds.empty()) write_thresholds(r, a);
+  if (thresholds && check_thresholds(*thresholds, r) > 0) return armbench::app::kExitThresholdExceeded;
+  return render_status;
+}
+
 std::function<int()> setup_reproduce(CLI::App& root) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = root.add_subcommand(
@@ -45,66 +121,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   cmd->add_option("--margin", a->margin, "margin for --write-thresholds (default 1.5)")->check(CLI::PositiveNumber);
   cmd->add_option("--floor", a->floor, "smallest bound for --write-thresholds, mm or deg (default 0.001)")
       ->check(CLI::NonNegativeNumber);
-  return [a]() -> int {
-    std::optional<experiment::Thresholds> thresholds;
-    if (!a->check_thresholds.empty()) thresholds = experiment::load_thresholds(a->check_thresholds);
-    experiment::ReproduceOptions o;
-    o.experiments_dir = a->experiments;
-    o.out = a->out;
-    o.quiet = a->quiet;
-    o.jobs = a->jobs;
-    o.command_line = "armbench reproduce --out " + a->out;
-    const experiment::ReproduceResult r = experiment::run_reproduction(o);
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
-                  r.cases.size(), r.simulated_time_s, r.wall_time_s,
-                  r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, a->jobs);
-    std::cout << line;
-    for (const auto& c : r.cases) {
-      std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
-                    c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
-                    c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
-      std::cout << line;
-    }
-    for (const auto& c : r.report.claims) {
-      std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
-                << " (" << c.numbers << ")\n";
-    }
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!a->no_render) {
-      for (const auto& c : r.cases) {
-        try {
-          const auto model = model::load_urdf(
-              experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
-          render::RenderOptions ro;
-          ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-          render::write_case_renderings(model, c.dir, ro);
-        } catch (const std::exception& e) {
-          std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-          render_status = armbench::app::kExitRenderFailed;
-        }
-      }
-    }
-#endif
-    if (!a->write_thresholds.empty()) {
-      std::vector<experiment::CaseMetrics> cm;
-      for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
-      experiment::write_file_atomically(a->write_thresholds, experiment::make_thresholds_yaml(cm, a->margin, a->floor));
-      std::cout << "wrote " << a->write_thresholds << "\n";
-    }
-    if (thresholds) {
-      int failed = 0;
-      for (const auto& c : r.cases)
-        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
-      if (failed > 0) {
-        std::cout << "regression: " << failed << " bound(s) exceeded\n";
-        return armbench::app::kExitThresholdExceeded;
-      }
-    }
-    return render_status;
-  };
+  return [a]() -> int { return run_reproduce(*a); };
 }
 
 const bool registered = armbench::app::register_command("reproduce", setup_reproduce);

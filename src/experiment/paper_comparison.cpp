@@ -6,9 +6,13 @@
 #include <limits>
 #include <set>
 
+#include "experiment/results_format.hpp"
+
 namespace armbench::experiment {
 
 namespace {
+
+const std::vector<std::string> kLearningChannels = {"J1", "J2", "J3", "J4", "J5"};
 
 std::string num(double v, const char* fmt = "%.6f") {
   char buf[64];
@@ -107,7 +111,7 @@ std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs) 
       ComparisonRow r{
           "case1",      "J1-J5",     "cycles", controller, "cycles_to_reasonable", static_cast<double>(paper_cycles),
           std::nullopt, std::nullopt};
-      if (auto c = cycles_to_reasonable(c1->rows, controller, {"J1", "J2", "J3", "J4", "J5"})) {
+      if (auto c = cycles_to_reasonable(c1->rows, controller, kLearningChannels)) {
         r.ours = *c;
         r.ratio = *c / r.paper;
       }
@@ -117,9 +121,10 @@ std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs) 
   return out;
 }
 
-std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
-  std::vector<ClaimResult> out;
-  // Claim 1: SFRBFNC beats SOFC on max and RMS error for every channel the paper reports.
+namespace {
+
+// Claim 1: SFRBFNC beats SOFC on max and RMS error for every channel the paper reports.
+void add_error_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult>& out) {
   std::set<std::pair<std::string, std::string>> channels;
   for (const PaperValue& p : paper_results()) channels.insert({p.case_name, p.channel});
   for (const auto& [case_name, channel] : channels) {
@@ -145,27 +150,30 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
       out.push_back(c);
     }
   }
-  // Claim 2: SFRBFNC needs fewer learning cycles than SOFC (Case 1).
-  {
-    ClaimResult c;
-    c.id = "case1.cycles";
-    c.statement = "SFRBFNC needs fewer learning cycles than SOFC to reach reasonable performance (Case 1)";
-    const CaseRun* run = find_run(runs, "case1");
-    const std::vector<std::string> ch = {"J1", "J2", "J3", "J4", "J5"};
-    const auto cs = run ? cycles_to_reasonable(run->rows, "sofc", ch) : std::nullopt;
-    const auto cf = run ? cycles_to_reasonable(run->rows, "sfrbfnc", ch) : std::nullopt;
-    if (cs && cf) {
-      c.evaluated = true;
-      c.holds = *cf < *cs;
-      c.numbers = "sfrbfnc " + std::to_string(*cf) + " of " + std::to_string(max_cycle(run->rows, "sfrbfnc")) +
-                  " vs sofc " + std::to_string(*cs) + " of " + std::to_string(max_cycle(run->rows, "sofc")) +
-                  " cycles (first cycle with every J1..J5 RMS within 10 % of its best)";
-    } else {
-      c.numbers = "needs a multi-cycle Case 1 run of both controllers";
-    }
-    out.push_back(c);
+}
+
+// Claim 2: SFRBFNC needs fewer learning cycles than SOFC (Case 1).
+ClaimResult learning_cycles_claim(const std::vector<CaseRun>& runs) {
+  ClaimResult c;
+  c.id = "case1.cycles";
+  c.statement = "SFRBFNC needs fewer learning cycles than SOFC to reach reasonable performance (Case 1)";
+  const CaseRun* run = find_run(runs, "case1");
+  const auto cs = run ? cycles_to_reasonable(run->rows, "sofc", kLearningChannels) : std::nullopt;
+  const auto cf = run ? cycles_to_reasonable(run->rows, "sfrbfnc", kLearningChannels) : std::nullopt;
+  if (cs && cf) {
+    c.evaluated = true;
+    c.holds = *cf < *cs;
+    c.numbers = "sfrbfnc " + std::to_string(*cf) + " of " + std::to_string(max_cycle(run->rows, "sfrbfnc")) +
+                " vs sofc " + std::to_string(*cs) + " of " + std::to_string(max_cycle(run->rows, "sofc")) +
+                " cycles (first cycle with every J1..J5 RMS within 10 % of its best)";
+  } else {
+    c.numbers = "needs a multi-cycle Case 1 run of both controllers";
   }
-  // Claim 3: SFRBFNC's control voltage varies less (control_tv) on the joints the paper plots.
+  return c;
+}
+
+// Claim 3: SFRBFNC's control voltage varies less (control_tv) on the joints the paper plots.
+void add_control_tv_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult>& out) {
   const std::vector<std::pair<std::string, std::string>> tv_channels = {
       {"case1", "J3"}, {"case2", "J1"}, {"case2", "J2"}, {"case3", "J4"}, {"case3", "J5"}};
   for (const auto& [case_name, channel] : tv_channels) {
@@ -184,11 +192,66 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
     }
     out.push_back(c);
   }
+}
+
+std::string comparison_table_markdown(const std::vector<ComparisonRow>& rows) {
+  std::string s = "### Paper vs this reproduction\n\n";
+  s += "Paper numbers: the paper's text and Table 3 (Case 1 after 5 SOFC / 2 SFRBFNC cycles; Cases 2-3 one "
+       "cycle from Case 1's learned state). Ours: the same cycle of our run. Ratio = ours / paper.\n\n";
+  s += "| case | channel | controller | metric | paper | ours | ratio |\n|---|---|---|---|---|---|---|\n";
+  for (const ComparisonRow& r : rows) {
+    const char* fmt = r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f";
+    s += "| " + r.case_name + " | " + r.channel + " (" + r.unit + ") | " + r.controller + " | " + r.metric + " | " +
+         num(r.paper, fmt) + " | " + (r.ours ? num(*r.ours, fmt) : "-") + " | " +
+         (r.ratio ? num(*r.ratio, "%.2f") : "-") + " |\n";
+  }
+  return s;
+}
+
+// One row per controller of Case 1: cycles run, cycles to reasonable performance, J3's RMS history.
+std::string learning_cycles_markdown(const CaseRun& c1) {
+  std::string s = "\n### Learning cycles (Case 1)\n\n";
+  s += "\"Cycles to reasonable performance\" = the first cycle whose RMS error is within 10 % of the best RMS "
+       "of the whole run, on every channel J1..J5 at once (and on J3 alone, the joint of the paper's Fig. 6).\n\n";
+  s += "| controller | cycles run | cycles to reasonable (J1..J5) | (J3 only) | J3 RMS per cycle (deg) |\n"
+       "|---|---|---|---|---|\n";
+  std::set<std::string> seen;
+  for (const MetricsRow& r : c1.rows) {
+    if (!seen.insert(r.controller).second) continue;
+    const int n = max_cycle(c1.rows, r.controller);
+    const auto all = cycles_to_reasonable(c1.rows, r.controller, kLearningChannels);
+    const auto j3 = cycles_to_reasonable(c1.rows, r.controller, {"J3"});
+    std::string hist;
+    for (int c = 1; c <= n; ++c)
+      if (const MetricsRow* m = find_metric(c1.rows, r.controller, c, "J3"))
+        hist += (hist.empty() ? "" : ", ") + num(m->rms_error, "%.4f");
+    s += "| " + r.controller + " | " + std::to_string(n) + " | " + (all ? std::to_string(*all) : "-") + " | " +
+         (j3 ? std::to_string(*j3) : "-") + " | " + hist + " |\n";
+  }
+  return s;
+}
+
+std::string claims_markdown(const std::vector<ClaimResult>& claims) {
+  std::string s = "\n### The paper's claims in this model\n\n| claim | result | numbers |\n|---|---|---|\n";
+  for (const ClaimResult& c : claims) {
+    s += "| " + c.statement + " | " + (c.evaluated ? (c.holds ? "holds" : "**does not hold**") : "not evaluated") +
+         " | " + c.numbers + " |\n";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
+  std::vector<ClaimResult> out;
+  add_error_claims(runs, out);
+  out.push_back(learning_cycles_claim(runs));
+  add_control_tv_claims(runs, out);
   return out;
 }
 
 std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
-  std::string s = "case,channel,unit,controller,metric,paper,ours,ratio\n";
+  std::string s = std::string(kPaperComparisonHeader) + "\n";
   for (const ComparisonRow& r : rows) {
     s += r.case_name + "," + r.channel + "," + r.unit + "," + r.controller + "," + r.metric + "," +
          num(r.paper, "%.4f") + "," + (r.ours ? num(*r.ours) : "") + "," + (r.ratio ? num(*r.ratio, "%.3f") : "") +
@@ -198,7 +261,7 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
 }
 
 std::string claims_csv(const std::vector<ClaimResult>& claims) {
-  std::string s = "claim,statement,result,numbers\n";
+  std::string s = std::string(kClaimsHeader) + "\n";
   for (const ClaimResult& c : claims) {
     s += c.id + ",\"" + c.statement + "\"," + (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated") +
          ",\"" + c.numbers + "\"\n";
@@ -208,43 +271,9 @@ std::string claims_csv(const std::vector<ClaimResult>& claims) {
 
 std::string comparison_markdown(const std::vector<CaseRun>& runs, const std::vector<ComparisonRow>& rows,
                                 const std::vector<ClaimResult>& claims) {
-  std::string s;
-  s += "### Paper vs this reproduction\n\n";
-  s += "Paper numbers: the paper's text and Table 3 (Case 1 after 5 SOFC / 2 SFRBFNC cycles; Cases 2-3 one "
-       "cycle from Case 1's learned state). Ours: the same cycle of our run. Ratio = ours / paper.\n\n";
-  s += "| case | channel | controller | metric | paper | ours | ratio |\n|---|---|---|---|---|---|---|\n";
-  for (const ComparisonRow& r : rows) {
-    s += "| " + r.case_name + " | " + r.channel + " (" + r.unit + ") | " + r.controller + " | " + r.metric + " | " +
-         num(r.paper, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") + " | " +
-         (r.ours ? num(*r.ours, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") : "-") + " | " +
-         (r.ratio ? num(*r.ratio, "%.2f") : "-") + " |\n";
-  }
-  if (const CaseRun* c1 = find_run(runs, "case1")) {
-    s += "\n### Learning cycles (Case 1)\n\n";
-    s += "\"Cycles to reasonable performance\" = the first cycle whose RMS error is within 10 % of the best RMS "
-         "of the whole run, on every channel J1..J5 at once (and on J3 alone, the joint of the paper's Fig. 6).\n\n";
-    s += "| controller | cycles run | cycles to reasonable (J1..J5) | (J3 only) | J3 RMS per cycle (deg) |\n"
-         "|---|---|---|---|---|\n";
-    std::set<std::string> seen;
-    for (const MetricsRow& r : c1->rows) {
-      if (!seen.insert(r.controller).second) continue;
-      const int n = max_cycle(c1->rows, r.controller);
-      const auto all = cycles_to_reasonable(c1->rows, r.controller, {"J1", "J2", "J3", "J4", "J5"});
-      const auto j3 = cycles_to_reasonable(c1->rows, r.controller, {"J3"});
-      std::string hist;
-      for (int c = 1; c <= n; ++c)
-        if (const MetricsRow* m = find_metric(c1->rows, r.controller, c, "J3"))
-          hist += (hist.empty() ? "" : ", ") + num(m->rms_error, "%.4f");
-      s += "| " + r.controller + " | " + std::to_string(n) + " | " + (all ? std::to_string(*all) : "-") + " | " +
-           (j3 ? std::to_string(*j3) : "-") + " | " + hist + " |\n";
-    }
-  }
-  s += "\n### The paper's claims in this model\n\n| claim | result | numbers |\n|---|---|---|\n";
-  for (const ClaimResult& c : claims) {
-    s += "| " + c.statement + " | " + (c.evaluated ? (c.holds ? "holds" : "**does not hold**") : "not evaluated") +
-         " | " + c.numbers + " |\n";
-  }
-  return s;
+  std::string s = comparison_table_markdown(rows);
+  if (const CaseRun* c1 = find_run(runs, "case1")) s += learning_cycles_markdown(*c1);
+  return s + claims_markdown(claims);
 }
 
 }  // namespace armbench::experiment

@@ -44,6 +44,14 @@ inline constexpr const char* kMetricsHeader =
     "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs";
 inline constexpr std::size_t kMetricsColumns = 9;
 
+// ---- paper_comparison.csv, claims.csv (armbench reproduce) ----
+inline constexpr const char* kPaperComparisonHeader = "case,channel,unit,controller,metric,paper,ours,ratio";
+inline constexpr const char* kClaimsHeader = "claim,statement,result,numbers";
+
+// ---- armbench-rt: timing.csv, timing_cycles.csv ----
+inline constexpr const char* kTimingHeader = "quantity,unit,samples,mean,std,min,max,p99,overruns";
+inline constexpr const char* kTimingCyclesHeader = "cycle,t_wake_s,period_us,wake_latency_us,execution_us,overrun";
+
 // ---- timeseries_<controller>_c<cycle>.csv ----
 inline constexpr std::string_view kTimeColumn = "t";
 /// Per joint J<i>: reference, measured, error (mm or deg), command and its fuzzy / network parts (V).
