@@ -1,10 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(armbench VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers of src/ (dependencies point one way, left to right):
-#   common -> control (Eigen only)  |  kinematics -> trajectory -> model -> plant -> experiment -> render -> app
-# Each layer is its own library target; a layer that is not present yet is skipped, so the tree
-# configures at every commit.
+# Layers of src/, each its own library target(s), dependencies pointing one way (the graph is
+# drawn in docs/architecture.md). Every layer is always built; the renderer is optional
+# (ARMBENCH_BUILD_RENDER, off in the hw preset for the controller PC, which has no OSMesa).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -35,12 +34,10 @@ include(GNUInstallDirs)
 enable_testing()
 
 foreach(layer common control kinematics trajectory model plant experiment render app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
-    add_subdirectory(src/${layer})
-  endif()
+  add_subdirectory(src/${layer})
 endforeach()
 
-if(ARMBENCH_BUILD_HW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hw/CMakeLists.txt)
+if(ARMBENCH_BUILD_HW)
   add_subdirectory(hw)
 endif()
 if(ARMBENCH_BUILD_TESTS)

@@ -8,7 +8,6 @@
 #   armbench-rt                 the program; links the vendor library when ARMBENCH_PCI8136_LIB is
 #                               set, else armbench_virtual_pci8136 (chosen at link time only; each
 #                               brings its pci8136_backend() name, which --version prints)
-# Each part is skipped (with a message) until the layers it needs exist.
 find_package(CLI11 REQUIRED)
 
 add_library(armbench_pci8136_api INTERFACE)
@@ -42,28 +41,20 @@ if(ARMBENCH_PCI8136_LIB)
   message(STATUS "hw: armbench-rt links the vendor PCI-8136 library ${ARMBENCH_PCI8136_LIB}")
 endif()
 
-if(TARGET armbench_plant)
-  add_library(armbench_virtual_pci8136 STATIC
-    virtual_pci8136/plant_robot.cpp
-    virtual_pci8136/pci8136_c_api.cpp
-    virtual_pci8136/backend.cpp)
-  target_link_libraries(armbench_virtual_pci8136
-    PUBLIC armbench_virtual_card_core
-    PRIVATE armbench_plant armbench_warnings)
-  if(NOT ARMBENCH_PCI8136_LIB)
-    add_library(armbench_pci8136 INTERFACE)
-    target_link_libraries(armbench_pci8136 INTERFACE armbench_virtual_pci8136)
-    set(ARMBENCH_RT_BACKEND "the virtual PCI-8136 (a simulated robot; no real card is driven)")
-    message(STATUS "hw: armbench-rt links the virtual PCI-8136 (set ARMBENCH_PCI8136_LIB for the vendor library)")
-  endif()
-else()
-  message(STATUS "hw: armbench_plant not present yet, the virtual PCI-8136 is skipped")
+add_library(armbench_virtual_pci8136 STATIC
+  virtual_pci8136/plant_robot.cpp
+  virtual_pci8136/pci8136_c_api.cpp
+  virtual_pci8136/backend.cpp)
+target_link_libraries(armbench_virtual_pci8136
+  PUBLIC armbench_virtual_card_core
+  PRIVATE armbench_plant armbench_warnings)
+if(NOT ARMBENCH_PCI8136_LIB)
+  add_library(armbench_pci8136 INTERFACE)
+  target_link_libraries(armbench_pci8136 INTERFACE armbench_virtual_pci8136)
+  set(ARMBENCH_RT_BACKEND "the virtual PCI-8136 (a simulated robot; no real card is driven)")
+  message(STATUS "hw: armbench-rt links the virtual PCI-8136 (set ARMBENCH_PCI8136_LIB for the vendor library)")
 endif()
 
-if(NOT TARGET armbench_model OR NOT TARGET armbench_yaml)
-  message(STATUS "hw: armbench_model not present yet, armbench-rt skipped")
-  return()
-endif()
 add_library(armbench_rt_core STATIC
   src/hw_config.cpp
   src/supervisor.cpp
@@ -74,10 +65,6 @@ target_link_libraries(armbench_rt_core
   PUBLIC armbench_pci8136_api armbench_common
   PRIVATE armbench_yaml armbench_model armbench_results_format armbench_warnings)
 
-if(NOT TARGET armbench_case)
-  message(STATUS "hw: armbench_case not present yet, armbench-rt skipped")
-  return()
-endif()
 add_library(armbench_rt_card STATIC
   src/pci8136_hardware.cpp
   src/emergency_stop.cpp
@@ -92,10 +79,6 @@ target_link_libraries(armbench_rt_card
   PUBLIC armbench_rt_core armbench_case armbench_control
   PRIVATE armbench_warnings)
 
-if(NOT TARGET armbench_pci8136)
-  message(STATUS "hw: no PCI-8136 library (vendor or virtual) yet, armbench-rt skipped")
-  return()
-endif()
 add_executable(armbench-rt src/main.cpp)
 target_link_libraries(armbench-rt PRIVATE armbench_rt_card armbench_pci8136 CLI11::CLI11 armbench_warnings)
 target_compile_definitions(armbench-rt PRIVATE

@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One folder per layer, each owning its own CMakeLists.txt; absent layers are skipped.
-foreach(layer common control kinematics trajectory model plant experiment render app hw)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+# One folder per layer, each owning its own CMakeLists.txt (src/common is tested through its users).
+foreach(layer control kinematics trajectory model plant experiment render app)
+  add_subdirectory(${layer})
 endforeach()
+if(ARMBENCH_BUILD_HW)
+  add_subdirectory(hw)
+endif()

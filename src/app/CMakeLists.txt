@@ -1,16 +1,24 @@
-# The `armbench` program: main.cpp plus one cmd_<name>.cpp per subcommand, each linking only the
-# layers it uses (listed in the cmd_<name>.cmake beside it when it needs more than the defaults).
+# The `armbench` program: main.cpp (the list of subcommands) plus one cmd_<name>.cpp per
+# subcommand. Every layer is always built; only the renderer is optional (ARMBENCH_BUILD_RENDER,
+# off in the hw preset), and with it the `render` subcommand and the pictures after run/reproduce.
 find_package(CLI11 REQUIRED)
-file(GLOB ARMBENCH_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(armbench main.cpp ${ARMBENCH_COMMAND_SOURCES})
+add_executable(armbench
+  main.cpp
+  case_pictures.cpp
+  cmd_fk.cpp
+  cmd_ik.cpp
+  cmd_model.cpp
+  cmd_params.cpp
+  cmd_reproduce.cpp
+  cmd_run.cpp)
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(armbench PRIVATE CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_warnings)
-foreach(lib armbench_control armbench_kinematics armbench_trajectory armbench_model armbench_plant
-            armbench_experiment armbench_render)
-  if(TARGET ${lib})
-    target_link_libraries(armbench PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(armbench PRIVATE
+  CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
+  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_warnings)
+if(ARMBENCH_BUILD_RENDER)
+  target_sources(armbench PRIVATE cmd_render.cpp)
+  target_link_libraries(armbench PRIVATE armbench_render)
+endif()
 # Keep the output at build/<preset>/armbench as the README promises.
 set_target_properties(armbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS armbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -35,7 +35,9 @@ std::function<int()> setup_fk(CLI::App& root) {
   };
 }
 
-const bool registered = register_command("fk", setup_fk);
 
 }  // namespace
+
+std::function<int()> add_fk_command(CLI::App& root) { return setup_fk(root); }
+
 }  // namespace armbench::app

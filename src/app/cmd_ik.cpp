@@ -80,7 +80,9 @@ std::function<int()> setup_ik(CLI::App& root) {
   };
 }
 
-const bool registered = register_command("ik", setup_ik);
 
 }  // namespace
+
+std::function<int()> add_ik_command(CLI::App& root) { return setup_ik(root); }
+
 }  // namespace armbench::app

@@ -58,7 +58,9 @@ std::function<int()> setup_model(CLI::App& root) {
   };
 }
 
-const bool registered = register_command("model", setup_model);
 
 }  // namespace
+
+std::function<int()> add_model_command(CLI::App& root) { return setup_model(root); }
+
 }  // namespace armbench::app

@@ -118,7 +118,9 @@ std::function<int()> setup_params(CLI::App& root) {
   return [args]() { return run(*args); };
 }
 
-const bool registered = register_command("params", setup_params);
 
 }  // namespace
+
+std::function<int()> add_params_command(CLI::App& root) { return setup_params(root); }
+
 }  // namespace armbench::app

@@ -8,7 +8,6 @@
 // Outputs: PNGs (and motion.mp4) in --out; a one-line summary on stdout.
 // Errors : a missing CSV, a bad size, no GL context, an unwritable --out: RenderError, printed
 //          as "armbench: error: ..." with exit status 2.
-#ifdef ARMBENCH_HAVE_RENDER
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -143,8 +142,9 @@ std::function<int()> setup(CLI::App& root) {
   return [args] { return run_render(*args); };
 }
 
-const bool registered = register_command("render", setup);
 
 }  // namespace
+
+std::function<int()> add_render_command(CLI::App& root) { return setup(root); }
+
 }  // namespace armbench::app
-#endif  // ARMBENCH_HAVE_RENDER

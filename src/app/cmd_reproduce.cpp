@@ -1,9 +1,9 @@
 // `armbench reproduce --out results`: the paper's Cases 1-3 in order (src/experiment).
 #include <iostream>
 
+#include "app/case_pictures.hpp"
 #include "app/command_registry.hpp"
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <cstdio>
 #include <memory>
 
@@ -13,9 +13,6 @@
 #include "experiment/staging_dir.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
-#ifdef ARMBENCH_HAVE_RENDER
-#include "render/case_renderings.hpp"
-#endif
 
 namespace {
 
@@ -51,23 +48,11 @@ void print_summary(const experiment::ReproduceResult& r, int jobs) {
 // Every case's pictures; a failed rendering keeps every number but is not a success.
 int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
   int status = 0;
-#ifdef ARMBENCH_HAVE_RENDER
   for (const auto& c : r.cases) {
-    try {
-      const auto model = model::load_urdf(
-          experiment::load_case(std::filesystem::path(a.experiments) / (c.case_name + ".yaml")).urdf.string());
-      render::RenderOptions ro;
-      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-      render::write_case_renderings(model, c.dir, ro);
-    } catch (const std::exception& e) {
-      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-      status = armbench::app::kExitRenderFailed;
-    }
+    const int rc = armbench::app::render_case_pictures(
+        std::filesystem::path(a.experiments) / (c.case_name + ".yaml"), c.dir, c.case_name);
+    if (rc != 0) status = rc;
   }
-#else
-  (void)r;
-  (void)a;
-#endif
   return status;
 }
 
@@ -124,7 +109,9 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   return [a]() -> int { return run_reproduce(*a); };
 }
 
-const bool registered = armbench::app::register_command("reproduce", setup_reproduce);
 
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_reproduce_command(CLI::App& root) { return setup_reproduce(root); }
+}  // namespace armbench::app

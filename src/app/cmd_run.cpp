@@ -1,9 +1,9 @@
 // `armbench run CASE.yaml --out DIR`: one case of the paper on the simulator (src/experiment).
 #include <iostream>
 
+#include "app/case_pictures.hpp"
 #include "app/command_registry.hpp"
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <memory>
 
 #include "experiment/case_config.hpp"
@@ -11,9 +11,6 @@
 #include "experiment/cli_support.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
-#ifdef ARMBENCH_HAVE_RENDER
-#include "render/case_renderings.hpp"
-#endif
 
 namespace {
 
@@ -62,20 +59,8 @@ std::function<int()> setup_run(CLI::App& root) {
                 << " s in " << r.wall_time_s << " s wall (real-time factor "
                 << (r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0) << ")\n";
     }
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!args->no_render) {
-      try {
-        render::RenderOptions ro;
-        ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-        const auto model = model::load_urdf(experiment::load_case(args->case_file).urdf.string());
-        render::write_case_renderings(model, r.dir, ro);
-      } catch (const std::exception& e) {
-        std::cerr << "armbench: error: rendering failed (numbers kept): " << e.what() << "\n";
-        render_status = armbench::app::kExitRenderFailed;
-      }
-    }
-#endif
+    // A failed rendering keeps every number but is not a success.
+    const int render_status = args->no_render ? 0 : armbench::app::render_case_pictures(args->case_file, r.dir, "");
     if (thresholds) {
       if (experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0)
         return armbench::app::kExitThresholdExceeded;
@@ -84,7 +69,9 @@ std::function<int()> setup_run(CLI::App& root) {
   };
 }
 
-const bool registered = armbench::app::register_command("run", setup_run);
 
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_run_command(CLI::App& root) { return setup_run(root); }
+}  // namespace armbench::app

@@ -1,6 +1,8 @@
 #pragma once
-// Subcommands of the `armbench` program register themselves here, one file per subcommand
-// (cmd_<name>.cpp), so each layer's command lives beside nothing but its own code.
+// The subcommands of the `armbench` program: one file per subcommand (cmd_<name>.cpp, which adds
+// its options to the root CLI::App and returns its action), listed once in all_commands()
+// (main.cpp). `render` is there only in a build with the renderer (ARMBENCH_BUILD_RENDER; the hw
+// preset builds without it).
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -25,9 +27,16 @@ struct CommandEntry {
   CommandSetup setup;
 };
 
-std::vector<CommandEntry>& command_registry();
+// One per cmd_<name>.cpp.
+std::function<int()> add_fk_command(CLI::App& root);
+std::function<int()> add_ik_command(CLI::App& root);
+std::function<int()> add_model_command(CLI::App& root);
+std::function<int()> add_params_command(CLI::App& root);
+std::function<int()> add_render_command(CLI::App& root);  ///< only in a build with the renderer
+std::function<int()> add_reproduce_command(CLI::App& root);
+std::function<int()> add_run_command(CLI::App& root);
 
-/// `static const bool registered = register_command("fk", setup);` in a cmd_*.cpp file.
-bool register_command(std::string name, CommandSetup setup);
+/// Every subcommand of the program, in the order `armbench --help` lists them.
+std::vector<CommandEntry> all_commands();
 
 }  // namespace armbench::app

@@ -1,6 +1,5 @@
-// armbench: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and
-// registers itself in the command registry; main only parses and dispatches.
-#include <algorithm>
+// armbench: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and is
+// listed in all_commands(); main only parses and dispatches.
 #include <exception>
 #include <iostream>
 #include <map>
@@ -9,14 +8,18 @@
 
 namespace armbench::app {
 
-std::vector<CommandEntry>& command_registry() {
-  static std::vector<CommandEntry> registry;
-  return registry;
-}
-
-bool register_command(std::string name, CommandSetup setup) {
-  command_registry().push_back({std::move(name), std::move(setup)});
-  return true;
+std::vector<CommandEntry> all_commands() {
+  return {
+      {"fk", add_fk_command},
+      {"ik", add_ik_command},
+      {"model", add_model_command},
+      {"params", add_params_command},
+#ifdef ARMBENCH_HAVE_RENDER
+      {"render", add_render_command},
+#endif
+      {"reproduce", add_reproduce_command},
+      {"run", add_run_command},
+  };
 }
 
 }  // namespace armbench::app
@@ -27,9 +30,7 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   root.set_version_flag("--version", std::string("armbench 0.1.0"));
 
-  auto entries = command_registry();
-  std::sort(entries.begin(), entries.end(),
-            [](const CommandEntry& a, const CommandEntry& b) { return a.name < b.name; });
+  const std::vector<CommandEntry> entries = all_commands();
   std::map<CLI::App*, std::function<int()>> runners;
   for (const CommandEntry& e : entries) {
     const std::size_t before = root.get_subcommands({}).size();

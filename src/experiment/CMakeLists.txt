@@ -3,8 +3,6 @@
 #                        construction, metrics, CSV / learned-state / manifest writing, thresholds,
 #                        paper comparison. NO Bullet: the hardware target links it too.
 #   armbench_experiment  the simulator runner: drives plant::RobotPlant under a zero-order hold.
-# Each is skipped (with a message) until the layers it builds on exist, so the tree configures at
-# every commit.
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
@@ -16,14 +14,6 @@ pkg_check_modules(ARMBENCH_VER_YAMLCPP QUIET yaml-cpp)
 # reader (the runners, armbench-rt, the renderer). Needs only the joint labels.
 add_library(armbench_results_format STATIC results_format.cpp)
 target_link_libraries(armbench_results_format PUBLIC armbench_common PRIVATE armbench_warnings)
-
-set(_case_needs armbench_yaml armbench_control armbench_kinematics armbench_trajectory armbench_model)
-foreach(dep ${_case_needs})
-  if(NOT TARGET ${dep})
-    message(STATUS "experiment: ${dep} not present yet, armbench_case and armbench_experiment skipped")
-    return()
-  endif()
-endforeach()
 
 add_library(armbench_case STATIC
   case_config.cpp
@@ -49,10 +39,6 @@ target_compile_definitions(armbench_case PRIVATE
   ARMBENCH_URDFDOM_VERSION="${ARMBENCH_VER_URDFDOM_VERSION}"
   ARMBENCH_BULLET_VERSION="${ARMBENCH_VER_BULLET_VERSION}")
 
-if(NOT TARGET armbench_plant)
-  message(STATUS "experiment: armbench_plant not present yet, armbench_experiment skipped")
-  return()
-endif()
 add_library(armbench_experiment STATIC
   simulation_runner.cpp
   case_runner.cpp
@@ -61,5 +47,4 @@ pkg_check_modules(ARMBENCH_EXP_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(armbench_experiment
   PUBLIC armbench_case armbench_plant Threads::Threads
   PRIVATE PkgConfig::ARMBENCH_EXP_BULLET armbench_warnings)
-# Lets src/app/cmd_run.cpp and cmd_reproduce.cpp compile their bodies only when this layer exists.
-target_compile_definitions(armbench_experiment PUBLIC ARMBENCH_HAVE_EXPERIMENT=1)
+

@@ -4,10 +4,6 @@
 if(NOT ARMBENCH_BUILD_RENDER)
   return()
 endif()
-if(NOT TARGET armbench_model)
-  message(STATUS "render: armbench_model is not present yet, armbench_render is skipped")
-  return()
-endif()
 pkg_check_modules(ARMBENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(ARMBENCH_LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
@@ -28,6 +24,6 @@ target_include_directories(armbench_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench_render
   PUBLIC armbench_common armbench_model armbench_results_format Eigen3::Eigen
   PRIVATE PkgConfig::ARMBENCH_OSMESA PkgConfig::ARMBENCH_LIBPNG armbench_warnings)
-# cmd_render.cpp (compiled into the armbench program whatever layers exist) registers the
-# `render` subcommand only when this library is linked.
+# The armbench program lists the `render` subcommand and draws pictures after run/reproduce only in
+# a build with the renderer (src/app).
 target_compile_definitions(armbench_render PUBLIC ARMBENCH_HAVE_RENDER=1)

@@ -23,10 +23,7 @@ add_executable(test_control_alloc test_no_allocation.cpp)
 target_link_libraries(test_control_alloc PRIVATE armbench_control GTest::gtest GTest::gtest_main armbench_warnings)
 gtest_discover_tests(test_control_alloc)
 
-# Diagnostic executable (not a test): the controllers on the Bullet plant; built only when the
-# plant layer exists.
-if(TARGET armbench_plant)
-  add_executable(control_plant_probe control_plant_probe.cpp)
-  target_link_libraries(control_plant_probe PRIVATE armbench_control armbench_plant armbench_warnings)
-  target_compile_definitions(control_plant_probe PRIVATE ARMBENCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-endif()
+# Diagnostic executable (not a test): the controllers on the Bullet plant.
+add_executable(control_plant_probe control_plant_probe.cpp)
+target_link_libraries(control_plant_probe PRIVATE armbench_control armbench_plant armbench_warnings)
+target_compile_definitions(control_plant_probe PRIVATE ARMBENCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -5,27 +5,16 @@
 #   test_hw_hil     Case 2 in real time on the virtual card vs the simulator runner (label hil)
 #   hw_package*     cpack -> scripts/flash --root / --ssh (fake host) through dpkg -> the installed binary
 #                   passes --self-test; conffile kept; lintian, hardening, unit sandbox, man pages (label package)
-if(NOT TARGET armbench_virtual_card_core)
-  return()
-endif()
 set(ARMBENCH_HW_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 
 add_executable(test_hw_units test_virtual_card.cpp test_rt_core.cpp)
-target_link_libraries(test_hw_units PRIVATE armbench_virtual_card_core GTest::gtest_main armbench_warnings)
-if(TARGET armbench_rt_core)
-  target_link_libraries(test_hw_units PRIVATE armbench_rt_core)
-else()
-  set_source_files_properties(test_rt_core.cpp PROPERTIES HEADER_FILE_ONLY ON)
-endif()
+target_link_libraries(test_hw_units PRIVATE armbench_virtual_card_core armbench_rt_core armbench_plant GTest::gtest_main
+                      armbench_warnings)
 target_compile_definitions(test_hw_units PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-if(TARGET armbench_plant)
-  target_link_libraries(test_hw_units PRIVATE armbench_plant)
-  target_compile_definitions(test_hw_units PRIVATE ARMBENCH_HAVE_PLANT=1)
-endif()
 gtest_discover_tests(test_hw_units DISCOVERY_TIMEOUT 30)
 
 # The process tests run armbench-rt against the virtual card: not when it links the vendor library.
-if(NOT TARGET armbench-rt OR NOT TARGET armbench_virtual_pci8136 OR ARMBENCH_PCI8136_LIB)
+if(ARMBENCH_PCI8136_LIB)
   return()
 endif()
 set(_hw_defs
@@ -40,14 +29,12 @@ target_compile_definitions(test_hw_trips PRIVATE ${_hw_defs})
 add_dependencies(test_hw_trips armbench-rt)
 gtest_discover_tests(test_hw_trips DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 60 RUN_SERIAL TRUE)
 
-if(TARGET armbench AND TARGET armbench_case)
-  add_executable(test_hw_hil test_hil_case2.cpp)
-  target_link_libraries(test_hw_hil PRIVATE armbench_case GTest::gtest_main armbench_warnings)
-  target_compile_definitions(test_hw_hil PRIVATE ${_hw_defs} ARMBENCH_EXE="$<TARGET_FILE:armbench>")
-  add_dependencies(test_hw_hil armbench-rt armbench)
-  # RUN_SERIAL: a real-time run shares the two cores with nothing else of the suite.
-  gtest_discover_tests(test_hw_hil DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300 RUN_SERIAL TRUE)
-endif()
+add_executable(test_hw_hil test_hil_case2.cpp)
+target_link_libraries(test_hw_hil PRIVATE armbench_case GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_hw_hil PRIVATE ${_hw_defs} ARMBENCH_EXE="$<TARGET_FILE:armbench>")
+add_dependencies(test_hw_hil armbench-rt armbench)
+# RUN_SERIAL: a real-time run shares the two cores with nothing else of the suite.
+gtest_discover_tests(test_hw_hil DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300 RUN_SERIAL TRUE)
 
 # The package (label package): cpack builds it once (fixture hw_deb); then its contents and the
 # install by scripts/flash --root through dpkg (a hand-edited conffile kept across a re-flash and an
@@ -81,8 +68,6 @@ add_test(NAME hw_unit_security
           ${PROJECT_SOURCE_DIR} ${ARMBENCH_HW_SCRATCH}/unit_security)
 # RUN_SERIAL: it runs the real-time loop briefly.
 set_tests_properties(hw_unit_security PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
-if(TARGET armbench)
-  add_test(NAME hw_man_pages COMMAND ${_sh}/man_pages_test.sh $<TARGET_FILE:armbench-rt> $<TARGET_FILE:armbench>
-                                     ${PROJECT_SOURCE_DIR}/man)
-  set_tests_properties(hw_man_pages PROPERTIES LABELS package TIMEOUT 60)
-endif()
+add_test(NAME hw_man_pages COMMAND ${_sh}/man_pages_test.sh $<TARGET_FILE:armbench-rt> $<TARGET_FILE:armbench>
+                                   ${PROJECT_SOURCE_DIR}/man)
+set_tests_properties(hw_man_pages PROPERTIES LABELS package TIMEOUT 60)

@@ -13,9 +13,7 @@
 #include "supervisor.hpp"
 #include "timing_stats.hpp"
 
-#ifdef ARMBENCH_HAVE_PLANT
 #include "plant/robot_plant.hpp"
-#endif
 
 namespace armbench::hw {
 namespace {
@@ -214,7 +212,6 @@ TEST(HwConfig, ReadbackWiring) {
   }
 }
 
-#ifdef ARMBENCH_HAVE_PLANT
 // The shipped config's counts per unit (derived from the actuator file) are the plant's own: the
 // hardware seam turns the virtual card's counts back into the positions the simulator measures.
 TEST(HwConfig, ShippedConfigCountsMatchThePlantEncoders) {
@@ -226,7 +223,6 @@ TEST(HwConfig, ShippedConfigCountsMatchThePlantEncoders) {
   for (std::size_t j = 0; j < 6; ++j)
     EXPECT_NEAR(c.axes[j].counts_per_unit, p.counts_per_unit(j), 1e-9 * p.counts_per_unit(j)) << "J" << j + 1;
 }
-#endif
 
 }  // namespace
 }  // namespace armbench::hw

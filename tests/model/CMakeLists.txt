@@ -5,29 +5,25 @@ target_link_libraries(test_model PRIVATE armbench_model GTest::gtest_main armben
 target_compile_definitions(test_model PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_model)
 
-if(TARGET armbench_kinematics)
-  add_executable(test_model_vs_dh test_urdf_matches_dh.cpp)
-  target_link_libraries(test_model_vs_dh PRIVATE armbench_model armbench_kinematics GTest::gtest_main armbench_warnings)
-  target_compile_definitions(test_model_vs_dh PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(test_model_vs_dh)
-endif()
+add_executable(test_model_vs_dh test_urdf_matches_dh.cpp)
+target_link_libraries(test_model_vs_dh PRIVATE armbench_model armbench_kinematics GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_model_vs_dh PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_model_vs_dh)
 
 # The CLI on bad input: a clear error naming file/field/value and a non-zero exit.
-if(TARGET armbench)
-  add_test(NAME cli_model_prints_joints_and_mass
-           COMMAND armbench model ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
-  set_tests_properties(cli_model_prints_joints_and_mass PROPERTIES
-    PASS_REGULAR_EXPRESSION "J4 elbow +revolute +range +-100.000 ..   +10.000 deg.*total mass: ")
-  foreach(bad negative_mass malformed)
-    add_test(NAME cli_model_rejects_${bad}
-             COMMAND sh -c "\"$1\" model \"$2\" 2>&1; test $? -ne 0 && echo EXIT_NONZERO" sh
-                     $<TARGET_FILE:armbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/${bad}.urdf)
-  endforeach()
-  set_tests_properties(cli_model_rejects_negative_mass PROPERTIES
-    PASS_REGULAR_EXPRESSION "negative_mass.urdf: field 'link\\[upper_arm\\]/inertial/mass' = '-3.5'.*EXIT_NONZERO")
-  set_tests_properties(cli_model_rejects_malformed PROPERTIES
-    PASS_REGULAR_EXPRESSION "malformed.urdf: field 'robot'.*malformed URDF.*EXIT_NONZERO")
-endif()
+add_test(NAME cli_model_prints_joints_and_mass
+         COMMAND armbench model ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
+set_tests_properties(cli_model_prints_joints_and_mass PROPERTIES
+  PASS_REGULAR_EXPRESSION "J4 elbow +revolute +range +-100.000 ..   +10.000 deg.*total mass: ")
+foreach(bad negative_mass malformed)
+  add_test(NAME cli_model_rejects_${bad}
+           COMMAND sh -c "\"$1\" model \"$2\" 2>&1; test $? -ne 0 && echo EXIT_NONZERO" sh
+                   $<TARGET_FILE:armbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/${bad}.urdf)
+endforeach()
+set_tests_properties(cli_model_rejects_negative_mass PROPERTIES
+  PASS_REGULAR_EXPRESSION "negative_mass.urdf: field 'link\\[upper_arm\\]/inertial/mass' = '-3.5'.*EXIT_NONZERO")
+set_tests_properties(cli_model_rejects_malformed PROPERTIES
+  PASS_REGULAR_EXPRESSION "malformed.urdf: field 'robot'.*malformed URDF.*EXIT_NONZERO")
 
 # The committed URDF passes urdfdom's own checker (liburdfdom-tools, installed by scripts/setup).
 find_program(CHECK_URDF check_urdf REQUIRED)

@@ -10,10 +10,7 @@ add_executable(test_plant
   test_multibody_stepping.cpp)
 target_link_libraries(test_plant PRIVATE armbench_plant_bullet GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_plant PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-if(TARGET armbench_kinematics)
-  target_link_libraries(test_plant PRIVATE armbench_kinematics)
-  target_compile_definitions(test_plant PRIVATE ARMBENCH_HAVE_KINEMATICS=1)
-endif()
+target_link_libraries(test_plant PRIVATE armbench_kinematics)
 gtest_discover_tests(test_plant PROPERTIES LABELS "plant")
 
 # Cross-engine check: the Bullet multibody against MuJoCo on the same URDF and the same joint

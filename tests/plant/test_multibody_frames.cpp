@@ -5,9 +5,7 @@
 
 #include "plant/multibody_world.hpp"
 #include "plant_test_util.hpp"
-#ifdef ARMBENCH_HAVE_KINEMATICS
 #include "kinematics/dh_kinematics.hpp"
-#endif
 
 namespace {
 using namespace armbench;
@@ -32,7 +30,6 @@ TEST(MultibodyFrames, BulletLinkFramesEqualUrdfFramesOverRandomConfigurations) {
   EXPECT_LT(worst, 1e-9);
 }
 
-#ifdef ARMBENCH_HAVE_KINEMATICS
 TEST(MultibodyFrames, BulletToolPointEqualsDhToolPoint) {
   const auto& m = plant_test::rvm1();
   plant::MultibodyWorld world(m, {});
@@ -55,7 +52,6 @@ TEST(MultibodyFrames, BulletToolPointEqualsDhToolPoint) {
   }
   EXPECT_LT(worst, 1e-9);
 }
-#endif
 
 TEST(MultibodyFrames, SelfCollisionFindsNoContactAtHomeButFindsAFoldedArm) {
   const auto& m = plant_test::rvm1();

@@ -1,6 +1,6 @@
 # Tests of the render layer (GoogleTest), of `armbench render` and of scripts/plot on a small
 # synthetic results tree generated in the build directory.
-if(NOT TARGET armbench_render)
+if(NOT ARMBENCH_BUILD_RENDER)
   return()
 endif()
 
@@ -23,36 +23,32 @@ add_test(NAME render.plot_script_writes_every_figure
 set_tests_properties(render.plot_script_writes_every_figure PROPERTIES
   FIXTURES_REQUIRED render_fake_results LABELS "render;plot")
 
-if(TARGET armbench)
-  set(urdf ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-  # Stills, frames, the MP4 (when ffmpeg is installed) and the Case 3 square figure.
-  add_test(NAME render.cli_case3_writes_pictures
-           COMMAND sh -c "rm -rf '${out}' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --out '${out}' --model '${urdf}' --size 320x240 && for f in still_start.png still_end.png square_paths.png frames/frame_00000.png frames/frame_00025.png; do test -s '${out}'/$f || { echo missing $f; exit 1; }; done && { ! command -v ffmpeg >/dev/null || test -s '${out}/motion.mp4'; }")
-  set_tests_properties(render.cli_case3_writes_pictures PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
-  # Chosen samples only.
-  add_test(NAME render.cli_chosen_samples
-           COMMAND sh -c "rm -rf '${out}_samples' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case1' --out '${out}_samples' --model '${urdf}' --controller sofc --cycle 3 --frames 0,0.5 --size 160x120 && test -s '${out}_samples/sample_t0.000.png' && test -s '${out}_samples/sample_t0.500.png'")
-  set_tests_properties(render.cli_chosen_samples PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
-  # Bad input: a clear message and a non-zero exit.
-  add_test(NAME render.cli_missing_csv_fails
-           COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case2' --controller flc --out '${out}_bad' --model '${urdf}' 2>'${out}_bad.err'; rc=$?; cat '${out}_bad.err'; test $rc -ne 0 && grep -q 'has no timeseries_flc_c<N>.csv' '${out}_bad.err'")
-  set_tests_properties(render.cli_missing_csv_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
-  add_test(NAME render.cli_bad_size_fails
-           COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --size 640by480 --out '${out}_size' --model '${urdf}' 2>'${out}_size.err'; rc=$?; cat '${out}_size.err'; test $rc -ne 0 && grep -q -- '--size' '${out}_size.err'")
-  set_tests_properties(render.cli_bad_size_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
-endif()
+set(urdf ${PROJECT_SOURCE_DIR}/models/rvm1_slide.urdf)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+# Stills, frames, the MP4 (when ffmpeg is installed) and the Case 3 square figure.
+add_test(NAME render.cli_case3_writes_pictures
+         COMMAND sh -c "rm -rf '${out}' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --out '${out}' --model '${urdf}' --size 320x240 && for f in still_start.png still_end.png square_paths.png frames/frame_00000.png frames/frame_00025.png; do test -s '${out}'/$f || { echo missing $f; exit 1; }; done && { ! command -v ffmpeg >/dev/null || test -s '${out}/motion.mp4'; }")
+set_tests_properties(render.cli_case3_writes_pictures PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+# Chosen samples only.
+add_test(NAME render.cli_chosen_samples
+         COMMAND sh -c "rm -rf '${out}_samples' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case1' --out '${out}_samples' --model '${urdf}' --controller sofc --cycle 3 --frames 0,0.5 --size 160x120 && test -s '${out}_samples/sample_t0.000.png' && test -s '${out}_samples/sample_t0.500.png'")
+set_tests_properties(render.cli_chosen_samples PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+# Bad input: a clear message and a non-zero exit.
+add_test(NAME render.cli_missing_csv_fails
+         COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case2' --controller flc --out '${out}_bad' --model '${urdf}' 2>'${out}_bad.err'; rc=$?; cat '${out}_bad.err'; test $rc -ne 0 && grep -q 'has no timeseries_flc_c<N>.csv' '${out}_bad.err'")
+set_tests_properties(render.cli_missing_csv_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
+add_test(NAME render.cli_bad_size_fails
+         COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --size 640by480 --out '${out}_size' --model '${urdf}' 2>'${out}_size.err'; rc=$?; cat '${out}_size.err'; test $rc -ne 0 && grep -q -- '--size' '${out}_size.err'")
+set_tests_properties(render.cli_bad_size_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
 
 # A rendering that fails inside `armbench run` (here: an ffmpeg on PATH that exits 1) keeps every
 # number: exit code 4, metrics.csv and the time series are there, and the error names the cause.
 # A run of only the PID baseline still gets its stills (the renderer picks a controller it has).
-if(TARGET armbench)
-  set(fake_bin ${CMAKE_CURRENT_BINARY_DIR}/failing_ffmpeg_bin)
-  file(MAKE_DIRECTORY ${fake_bin})
-  file(WRITE ${fake_bin}/ffmpeg "#!/bin/sh\necho 'ffmpeg stand-in: failing on purpose' >&2\nexit 1\n")
-  file(CHMOD ${fake_bin}/ffmpeg PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
-  set(run_out ${CMAKE_CURRENT_BINARY_DIR}/run_render_fails)
-  add_test(NAME render.run_keeps_numbers_when_rendering_fails
-           COMMAND sh -c "rm -rf '${run_out}' && PATH='${fake_bin}':\"$PATH\" '$<TARGET_FILE:armbench>' run '${PROJECT_SOURCE_DIR}/experiments/case1.yaml' --controllers pid --out '${run_out}' --quiet 2>'${run_out}.err'; rc=$?; cat '${run_out}.err'; test $rc -eq 4 && test -s '${run_out}/metrics.csv' && test -s '${run_out}/timeseries_pid_c1.csv' && test -s '${run_out}/still_start.png' && grep -q 'rendering failed (numbers kept): ffmpeg failed' '${run_out}.err'")
-  set_tests_properties(render.run_keeps_numbers_when_rendering_fails PROPERTIES LABELS render)
-endif()
+set(fake_bin ${CMAKE_CURRENT_BINARY_DIR}/failing_ffmpeg_bin)
+file(MAKE_DIRECTORY ${fake_bin})
+file(WRITE ${fake_bin}/ffmpeg "#!/bin/sh\necho 'ffmpeg stand-in: failing on purpose' >&2\nexit 1\n")
+file(CHMOD ${fake_bin}/ffmpeg PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+set(run_out ${CMAKE_CURRENT_BINARY_DIR}/run_render_fails)
+add_test(NAME render.run_keeps_numbers_when_rendering_fails
+         COMMAND sh -c "rm -rf '${run_out}' && PATH='${fake_bin}':\"$PATH\" '$<TARGET_FILE:armbench>' run '${PROJECT_SOURCE_DIR}/experiments/case1.yaml' --controllers pid --out '${run_out}' --quiet 2>'${run_out}.err'; rc=$?; cat '${run_out}.err'; test $rc -eq 4 && test -s '${run_out}/metrics.csv' && test -s '${run_out}/timeseries_pid_c1.csv' && test -s '${run_out}/still_start.png' && grep -q 'rendering failed (numbers kept): ffmpeg failed' '${run_out}.err'")
+set_tests_properties(render.run_keeps_numbers_when_rendering_fails PROPERTIES LABELS render)

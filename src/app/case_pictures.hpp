@@ -1,0 +1,17 @@
+#pragma once
+// The pictures `armbench run` and `armbench reproduce` draw after a case's numbers are written.
+//
+// Inputs : the case YAML (for its URDF) and the case's results directory.
+// Output : the stills, frames and video of render::write_case_renderings in that directory, for
+//          sfrbfnc when it ran, else the first controller present. A failure is printed as
+//          "armbench: error: rendering <what> failed (numbers kept): ..." and returned as
+//          kExitRenderFailed (the numbers stay). In a build without the renderer: nothing, 0.
+#include <filesystem>
+#include <string>
+
+namespace armbench::app {
+
+int render_case_pictures(const std::filesystem::path& case_yaml, const std::filesystem::path& case_dir,
+                         const std::string& what);
+
+}  // namespace armbench::app
