@@ -3,7 +3,7 @@
 //
 // Inputs : metrics rows of Cases 1-3 (metrics.csv) and each controller's reported cycle.
 // Outputs:
-//   paper_results()        every number of the paper's Case 1-3 results (REFERENCE section 2;
+//   paper_results()        every number of the paper's Case 1-3 results (docs/references.md section 2;
 //                          Case 1 J3 text of Fig. 7, Case 2 Figs. 8-9, Case 3 Fig. 10 and Table 3)
 //   compare_with_paper()   rows (case, channel, unit, controller, metric, paper, ours, ratio ours/paper)
 //   cycles_to_reasonable() "the first cycle c whose RMS error is within `tolerance` (10 %) of the

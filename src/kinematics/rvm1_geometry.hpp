@@ -57,7 +57,7 @@ constexpr double slide_lead(double z) { return kSlideLeadAtLow - kSlideLeadSlope
 
 namespace armbench::kinematics {
 
-/// Joint ranges of the shared design (RV-M1 manual figures recalled in REFERENCE, zeros at our
+/// Joint ranges of the shared design (RV-M1 manual figures recalled in docs/references.md section 3, zeros at our
 /// D-H zeros; estimates): J1 -500..500 mm, J2 -150..150, J3 -30..100, J4 -100..10,
 /// J5 -90..90, J6 -180..180 deg. Must equal the URDF's limits (tests/kinematics checks that).
 JointLimits rvm1_default_limits();

@@ -1,6 +1,6 @@
 # armbench_render: off-screen pictures of the robot (OSMesa behind the RenderSurface interface,
 # libpng), the per-case stills / frame sequence / MP4 and the Case 3 tool-path figure.
-# Link -lOSMesa only, never -lGL (REFERENCE section 5: adding libGL breaks glGetString).
+# Link -lOSMesa only, never -lGL (docs/references.md section 5: adding libGL breaks glGetString).
 if(NOT ARMBENCH_BUILD_RENDER)
   return()
 endif()
