@@ -21,6 +21,12 @@ set(ARMBENCH_PCI8136_LIB "" CACHE FILEPATH "Vendor PCI-8136 library; empty links
 
 add_library(armbench_warnings INTERFACE)
 target_compile_options(armbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Warnings as errors for the project's own targets (the ones linking armbench_warnings); third-party
+# headers come in as system includes and do not count. scripts/test (and so CI) turns it on.
+option(ARMBENCH_WERROR "Treat warnings in the project's own code as errors" OFF)
+if(ARMBENCH_WERROR)
+  target_compile_options(armbench_warnings INTERFACE -Werror)
+endif()
 if(ARMBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -7,7 +7,8 @@ Work   : parses each translation unit with libclang (Debian python3-clang-14) an
          counts McCabe's cyclomatic complexity: 1 + if, for, range-for, while, do, case, catch,
          ?: and each && / || (lambdas count towards the function that contains them, as lizard does)
          and the function's length in lines (first to last line of its definition).
-Output : one line per function over a limit ("file:line: name: complexity N > 15" / "lines N > 60"),
+         Also: every .cpp/.hpp under the first directory (src) at most --max-file-lines (350) long.
+Output : one line per function or file over a limit ("file:line: name: complexity N > 15" / "lines N > 60"),
          exit 1 when there is any, 0 otherwise; --all prints every function.
 Why a script: clang-tidy's readability-function-size counts branches, not cyclomatic complexity, and
 readability-function-cognitive-complexity is a different measure; the house rule is cyclomatic.
@@ -124,6 +125,21 @@ def measure_file(args):
     return results
 
 
+def long_files(root, limit, cwd):
+    """Prints every .cpp/.hpp under root longer than limit lines; returns how many."""
+    count = 0
+    for dirpath, _, names in os.walk(root):
+        for n in sorted(names):
+            if n.endswith((".cpp", ".hpp")):
+                path = os.path.join(dirpath, n)
+                with open(path, errors="replace") as f:
+                    lines = sum(1 for _ in f)
+                if lines > limit:
+                    print(f"{os.path.relpath(path, cwd)}: {lines} lines > {limit}")
+                    count += 1
+    return count
+
+
 def load_entries(build_dir, roots):
     with open(os.path.join(build_dir, "compile_commands.json")) as f:
         db = json.load(f)
@@ -146,21 +162,28 @@ def main():
     ap.add_argument("--max-lines", type=int, default=60)
     ap.add_argument("--all", action="store_true", help="print every function, not only those over a limit")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--source", help="measure this one file (c++20, no include paths) instead of the build's")
+    ap.add_argument("--max-file-lines", type=int, default=350, help="for every .cpp/.hpp under the first dir")
     ap.add_argument("dirs", nargs="*", default=["src", "hw/src"])
     opt = ap.parse_args()
     cwd = os.getcwd()
     roots = [os.path.realpath(d) for d in opt.dirs]
     build_dir = os.path.realpath(opt.build_dir)
-    if not os.path.exists(os.path.join(build_dir, "compile_commands.json")):
+    if opt.source:
+        path = os.path.realpath(opt.source)
+        roots = [os.path.dirname(path)]
+        entries = [{"file": path, "directory": cwd, "arguments": ["c++", "-std=c++20", path]}]
+    elif not os.path.exists(os.path.join(build_dir, "compile_commands.json")):
         print(f"function_metrics: no compile_commands.json in {build_dir} (configure first)", file=sys.stderr)
         return 2
-    entries = load_entries(build_dir, roots)
+    else:
+        entries = load_entries(build_dir, roots)
+    over = long_files(roots[0], opt.max_file_lines, cwd) if not opt.source else 0
     functions = {}
     with ProcessPoolExecutor(max_workers=opt.jobs) as pool:
         for result in pool.map(measure_file, [(e, roots) for e in entries]):
             for path, line, name, ccn, lines in result:
                 functions[(path, line, name)] = (ccn, lines)
-    over = 0
     for (path, line, name), (ccn, lines) in sorted(functions.items()):
         rel = os.path.relpath(path, cwd)
         problems = []
