@@ -2,10 +2,9 @@
 // with the network-health figures of the readings protocol (src/experiment/readings_runner.hpp).
 #include <iostream>
 
-#include "app/command_registry.hpp"
-
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <memory>
+
+#include "app/command_registry.hpp"
 
 #include "experiment/readings_runner.hpp"
 
@@ -43,4 +42,3 @@ std::function<int()> setup_readings(CLI::App& root) {
 const bool registered = armbench::app::register_command("readings", setup_readings);
 
 }  // namespace
-#endif
