@@ -47,6 +47,15 @@ def combine(solids):
 
 
 GREY, DARK, ORANGE, STEEL = "0.75 0.75 0.78 1", "0.25 0.25 0.28 1", "0.95 0.55 0.15 1", "0.6 0.6 0.65 1"
+TOOL_RED = "0.9 0.1 0.1 1"
+# One URDF material per colour, declared once at the top and referenced by name: a name defined
+# twice with different colours is shown in the first colour by urdfdom and KDL consumers.
+MATERIALS = [("grey", GREY), ("dark", DARK), ("orange", ORANGE), ("steel", STEEL), ("tool_red", TOOL_RED)]
+MATERIAL_OF = {rgba: name for name, rgba in MATERIALS}
+# The rail is fixed to the world: its mass never enters the fixed-base dynamics (plant/multibody_layout.cpp),
+# and KDL rejects an inertia on the root link, so base_link carries no <inertial>; its 15 kg estimate
+# is kept in models/README.md for the total mass a user may want to know.
+ROOT_WITHOUT_INERTIAL = "base_link"
 
 # Link -> solids (shape, size, origin in the link frame, mass kg, colour). Estimates: see README.
 LINKS = [
@@ -83,9 +92,11 @@ def main():
            '     interpreted in models/README.md. Masses are estimates (arm 19.0 kg); inertias are',
            '     those of the solid primitives below (uniform density, parallel-axis theorem). -->',
            '<robot name="rvm1_slide">']
+    for mat, rgba in MATERIALS:
+        out.append('  <material name="%s"><color rgba="%s"/></material>' % (mat, rgba))
     for name, solids in LINKS:
         out.append('  <link name="%s">' % name)
-        if solids:
+        if solids and name != ROOT_WITHOUT_INERTIAL:
             m, com, inertia = combine(solids)
             out.append('    <inertial>')
             out.append('      <origin xyz="%.9g %.9g %.9g" rpy="0 0 0"/>' % tuple(com))
@@ -99,13 +110,13 @@ def main():
                 out.append('      <origin xyz="%g %g %g" rpy="0 0 0"/>' % tuple(s.xyz))
                 out.append('      <geometry>%s</geometry>' % s.geometry_xml())
                 if tag == "visual":
-                    out.append('      <material name="%s_mat"><color rgba="%s"/></material>' % (name, s.rgba))
+                    out.append('      <material name="%s"/>' % MATERIAL_OF[s.rgba])
                 out.append('    </%s>' % tag)
         if name == "tool_point":
             out.append('    <visual>')
             out.append('      <origin xyz="0 0 0" rpy="0 0 0"/>')
             out.append('      <geometry><sphere radius="0.006"/></geometry>')
-            out.append('      <material name="tool_point_mat"><color rgba="0.9 0.1 0.1 1"/></material>')
+            out.append('      <material name="%s"/>' % MATERIAL_OF[TOOL_RED])
             out.append('    </visual>')
         out.append('  </link>')
     for name, jtype, parent, child, xyz, rpy, limits, axis in JOINTS:

@@ -4,16 +4,16 @@
      interpreted in models/README.md. Masses are estimates (arm 19.0 kg); inertias are
      those of the solid primitives below (uniform density, parallel-axis theorem). -->
 <robot name="rvm1_slide">
+  <material name="grey"><color rgba="0.75 0.75 0.78 1"/></material>
+  <material name="dark"><color rgba="0.25 0.25 0.28 1"/></material>
+  <material name="orange"><color rgba="0.95 0.55 0.15 1"/></material>
+  <material name="steel"><color rgba="0.6 0.6 0.65 1"/></material>
+  <material name="tool_red"><color rgba="0.9 0.1 0.1 1"/></material>
   <link name="base_link">
-    <inertial>
-      <origin xyz="0.3 0 -0.025" rpy="0 0 0"/>
-      <mass value="15"/>
-      <inertia ixx="0.035125" ixy="0" ixz="0" iyy="2.453125" iyz="0" izz="2.482"/>
-    </inertial>
     <visual>
       <origin xyz="0.3 0 -0.025" rpy="0 0 0"/>
       <geometry><box size="1.4 0.16 0.05"/></geometry>
-      <material name="base_link_mat"><color rgba="0.25 0.25 0.28 1"/></material>
+      <material name="dark"/>
     </visual>
     <collision>
       <origin xyz="0.3 0 -0.025" rpy="0 0 0"/>
@@ -29,7 +29,7 @@
     <visual>
       <origin xyz="0 0 0.015" rpy="0 0 0"/>
       <geometry><box size="0.24 0.2 0.03"/></geometry>
-      <material name="carriage_mat"><color rgba="0.6 0.6 0.65 1"/></material>
+      <material name="steel"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.015" rpy="0 0 0"/>
@@ -38,7 +38,7 @@
     <visual>
       <origin xyz="0 0 0.089" rpy="0 0 0"/>
       <geometry><box size="0.2 0.16 0.118"/></geometry>
-      <material name="carriage_mat"><color rgba="0.75 0.75 0.78 1"/></material>
+      <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.089" rpy="0 0 0"/>
@@ -54,7 +54,7 @@
     <visual>
       <origin xyz="0 0 0.076" rpy="0 0 0"/>
       <geometry><cylinder radius="0.065" length="0.152"/></geometry>
-      <material name="waist_link_mat"><color rgba="0.95 0.55 0.15 1"/></material>
+      <material name="orange"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.076" rpy="0 0 0"/>
@@ -70,7 +70,7 @@
     <visual>
       <origin xyz="0.125 0 0" rpy="0 0 0"/>
       <geometry><box size="0.31 0.08 0.09"/></geometry>
-      <material name="upper_arm_mat"><color rgba="0.75 0.75 0.78 1"/></material>
+      <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0.125 0 0" rpy="0 0 0"/>
@@ -86,7 +86,7 @@
     <visual>
       <origin xyz="-0.07 0 0" rpy="0 0 0"/>
       <geometry><box size="0.16 0.07 0.07"/></geometry>
-      <material name="forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material>
+      <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="-0.07 0 0" rpy="0 0 0"/>
@@ -102,7 +102,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.06 0.06 0.06"/></geometry>
-      <material name="wrist_link_mat"><color rgba="0.95 0.55 0.15 1"/></material>
+      <material name="orange"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -118,7 +118,7 @@
     <visual>
       <origin xyz="0 0 0.036" rpy="0 0 0"/>
       <geometry><cylinder radius="0.03" length="0.072"/></geometry>
-      <material name="roll_link_mat"><color rgba="0.6 0.6 0.65 1"/></material>
+      <material name="steel"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.036" rpy="0 0 0"/>
@@ -134,7 +134,7 @@
     <visual>
       <origin xyz="0 0 0.06" rpy="0 0 0"/>
       <geometry><box size="0.07 0.035 0.12"/></geometry>
-      <material name="hand_mat"><color rgba="0.25 0.25 0.28 1"/></material>
+      <material name="dark"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.06" rpy="0 0 0"/>
@@ -145,7 +145,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.006"/></geometry>
-      <material name="tool_point_mat"><color rgba="0.9 0.1 0.1 1"/></material>
+      <material name="tool_red"/>
     </visual>
   </link>
   <joint name="slide" type="prismatic">

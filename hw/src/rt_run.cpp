@@ -189,7 +189,9 @@ void write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecor
     }
   }
   if (record.size() > 0) {
-    experiment::write_metrics_csv(dir / "metrics.csv", experiment::compute_metrics(run.cfg.name, record));
+    std::vector<experiment::MetricsRow> rows = experiment::compute_metrics(run.cfg.name, record);
+    for (experiment::MetricsRow& row : rows) row.reported = true;  // the one cycle a hardware run makes
+    experiment::write_metrics_csv(dir / "metrics.csv", rows);
     experiment::write_timeseries_csv(dir / experiment::timeseries_file_name(run.name, 1), record);
   }
   timing.write_summary_csv(dir / "timing.csv");

@@ -13,5 +13,7 @@ foreach(lib armbench_control armbench_kinematics armbench_trajectory armbench_mo
 endforeach()
 # Keep the output at build/<preset>/armbench as the README promises.
 set_target_properties(armbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `armbench --version` prints the version every manifest records (experiment/provenance.cpp).
+target_compile_definitions(armbench PRIVATE ARMBENCH_VERSION="${PROJECT_VERSION}")
 install(TARGETS armbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/man/armbench.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)  # armbench(1)

@@ -53,7 +53,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
     o.out = a->out;
     o.quiet = a->quiet;
     o.jobs = a->jobs;
-    o.command_line = "armbench reproduce --out " + a->out;
+    o.argv = armbench::app::invocation_argv();
     const experiment::ReproduceResult r = experiment::run_reproduction(o);
     char line[256];
     std::snprintf(line, sizeof line,
@@ -80,6 +80,13 @@ std::function<int()> setup_reproduce(CLI::App& root) {
               experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
           render::RenderOptions ro;
           ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+          // Fig. 10(b) is a plot of scripts/plot (figures/fig10b_case3_square_paths); the stills show
+          // the robot with its tool paths.
+          ro.tool_path_figure = render::RenderOptions::Toggle::Off;
+          if (!a->quiet)
+            ro.progress = [&c](const std::string& line) {
+              std::cerr << "[" << c.case_name << "] render " << line << std::endl;
+            };
           render::write_case_renderings(model, c.dir, ro);
         } catch (const std::exception& e) {
           std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";

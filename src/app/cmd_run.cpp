@@ -53,7 +53,7 @@ std::function<int()> setup_run(CLI::App& root) {
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
     o.quiet = args->quiet;
     o.jobs = args->jobs;
-    o.command_line = "armbench run " + args->case_file + " --out " + args->out;
+    o.argv = armbench::app::invocation_argv();
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
@@ -68,6 +68,11 @@ std::function<int()> setup_run(CLI::App& root) {
       try {
         render::RenderOptions ro;
         ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+        ro.tool_path_figure = render::RenderOptions::Toggle::Off;  // Fig. 10(b): scripts/plot
+        if (!args->quiet)
+          ro.progress = [&r](const std::string& line) {
+            std::cerr << "[" << r.case_name << "] render " << line << std::endl;
+          };
         const auto model = model::load_urdf(experiment::load_case(args->case_file).urdf.string());
         render::write_case_renderings(model, r.dir, ro);
       } catch (const std::exception& e) {

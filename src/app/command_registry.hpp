@@ -30,4 +30,7 @@ std::vector<CommandEntry>& command_registry();
 /// `static const bool registered = register_command("fk", setup);` in a cmd_*.cpp file.
 bool register_command(std::string name, CommandSetup setup);
 
+/// The program's argv exactly as given (set by main before parsing), for the manifests.
+const std::vector<std::string>& invocation_argv();
+
 }  // namespace armbench::app

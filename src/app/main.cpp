@@ -7,6 +7,10 @@
 
 #include "app/command_registry.hpp"
 
+#ifndef ARMBENCH_VERSION
+#define ARMBENCH_VERSION "unknown"
+#endif
+
 namespace armbench::app {
 
 std::vector<CommandEntry>& command_registry() {
@@ -19,13 +23,24 @@ bool register_command(std::string name, CommandSetup setup) {
   return true;
 }
 
+namespace {
+std::vector<std::string>& argv_storage() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+}  // namespace
+
+const std::vector<std::string>& invocation_argv() { return argv_storage(); }
+
 }  // namespace armbench::app
 
 int main(int argc, char** argv) {
   using namespace armbench::app;
   CLI::App root{"armbench: a testbed for learning robot controllers on a simulated RV-M1 with slide"};
   root.require_subcommand(1);
-  root.set_version_flag("--version", std::string("armbench 0.1.0"));
+  argv_storage().assign(argv, argv + argc);
+  // The same version as every manifest's "armbench_version" (CMake's PROJECT_VERSION).
+  root.set_version_flag("--version", std::string("armbench ") + ARMBENCH_VERSION);
 
   auto entries = command_registry();
   std::sort(entries.begin(), entries.end(),

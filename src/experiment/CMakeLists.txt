@@ -28,6 +28,8 @@ add_library(armbench_case STATIC
   timeseries_csv.cpp
   staging_dir.cpp
   manifest.cpp
+  resolved_config.cpp
+  provenance.cpp
   thresholds.cpp
   paper_comparison.cpp
   learned_state.cpp
@@ -37,8 +39,12 @@ target_link_libraries(armbench_case
   PUBLIC armbench_common armbench_yaml armbench_control armbench_kinematics armbench_trajectory
          armbench_model armbench_plant_options nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE OpenSSL::Crypto armbench_warnings)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
 target_compile_definitions(armbench_case PRIVATE
   ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ARMBENCH_VERSION="${PROJECT_VERSION}"
+  ARMBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  ARMBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}}"
   ARMBENCH_YAMLCPP_VERSION="${ARMBENCH_VER_YAMLCPP_VERSION}"
   ARMBENCH_URDFDOM_VERSION="${ARMBENCH_VER_URDFDOM_VERSION}"
   ARMBENCH_BULLET_VERSION="${ARMBENCH_VER_BULLET_VERSION}")

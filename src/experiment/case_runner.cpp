@@ -17,6 +17,7 @@
 #include "experiment/learned_state.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/resolved_config.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
 #include "experiment/timeseries_csv.hpp"
@@ -44,7 +45,8 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   std::string s;
   char buf[64];
   for (std::size_t j = 0; j < kNumPaperJoints; ++j) {
-    std::snprintf(buf, sizeof buf, "%s%s %.4f", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error);
+    std::snprintf(buf, sizeof buf, "%s%s %.4f %s", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error,
+                  m[j].unit.c_str());
     s += buf;
   }
   return s;
@@ -167,7 +169,8 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
     result.reported_cycles[j.run->name] = j.run->cycles;
     for (const CycleRecord& rec : j.cycles) {
       write_timeseries_csv(staging.path() / timeseries_file_name(rec.controller, rec.cycle), rec);
-      const auto rows = compute_metrics(cfg.name, rec);
+      std::vector<MetricsRow> rows = compute_metrics(cfg.name, rec);
+      for (MetricsRow& row : rows) row.reported = rec.cycle == j.run->cycles;
       result.rows.insert(result.rows.end(), rows.begin(), rows.end());
       result.simulated_time_s += ref.duration();
     }
@@ -186,7 +189,8 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   mi.simulated_time_s = result.simulated_time_s;
   mi.extra_versions["bullet (btGetVersion)"] = bullet_runtime_version();
   for (const Job& j : jobs) mi.controllers.push_back(j.run->name);
-  mi.command_line = opt.command_line;
+  mi.argv = opt.argv;
+  mi.resolved_configuration = resolved_configuration(cfg, selected, actuators);
   nlohmann::json manifest = make_manifest(mi);
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = cfg.control_rate_hz;

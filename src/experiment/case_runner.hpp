@@ -32,7 +32,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
   bool quiet = false;
   int jobs = 2;
-  std::string command_line;
+  std::vector<std::string> argv;  ///< the program's argv as given, recorded in manifest.json
 };
 
 struct CaseResult {

@@ -2,6 +2,7 @@
 
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 namespace armbench::experiment {
 
@@ -14,11 +15,20 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-std::string join_command_line(int argc, const char* const* argv) {
+std::string join_command_line(const std::vector<std::string>& argv) {
+  // POSIX shell quoting: an argument with anything but [A-Za-z0-9_@%+=:,./-] goes in '...'.
+  static constexpr std::string_view kPlain =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_@%+=:,./-";
   std::string s;
-  for (int i = 0; i < argc; ++i) {
-    if (i) s += ' ';
-    s += argv[i];
+  for (const std::string& a : argv) {
+    if (!s.empty()) s += ' ';
+    if (!a.empty() && a.find_first_not_of(kPlain) == std::string::npos) {
+      s += a;
+      continue;
+    }
+    s += '\'';
+    for (char c : a) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    s += '\'';
   }
   return s;
 }

@@ -13,7 +13,8 @@
 namespace armbench::experiment {
 
 std::vector<std::string> split_list(const std::string& comma_separated);
-std::string join_command_line(int argc, const char* const* argv);
+/// argv as one line a POSIX shell reads back to the same argv (arguments quoted where needed).
+std::string join_command_line(const std::vector<std::string>& argv);
 
 /// Checks `rows` of `case_name` against the thresholds file; prints the table to `out`.
 /// Returns the number of failed bounds.

@@ -5,9 +5,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+
+#include "experiment/cli_support.hpp"
+#include "experiment/provenance.hpp"
 
 #ifndef ARMBENCH_SOURCE_DIR
 #define ARMBENCH_SOURCE_DIR "."
@@ -49,19 +53,6 @@ std::string sha256_file(const std::filesystem::path& file) {
   return hex;
 }
 
-std::string git_commit(const std::filesystem::path& dir) {
-  const std::string cmd = "git -C '" + dir.string() + "' rev-parse HEAD 2>/dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return "unknown";
-  char buf[128] = {0};
-  std::string out;
-  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
-  const int rc = ::pclose(p);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  if (rc != 0 || out.size() != 40) return "unknown";
-  return out;
-}
-
 std::map<std::string, std::string> build_library_versions() {
   return {
     {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
@@ -76,10 +67,27 @@ std::map<std::string, std::string> build_library_versions() {
   };
 }
 
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
 nlohmann::json make_manifest(const ManifestInputs& in) {
   nlohmann::json j;
+  j["tool"] = "armbench";
+  j["format_version"] = kManifestFormatVersion;
+  j["armbench_version"] = armbench_version();
   j["case"] = in.case_name;
-  j["git_commit"] = git_commit(ARMBENCH_SOURCE_DIR);
+  j["argv"] = in.argv;
+  if (!in.argv.empty()) j["command_line"] = join_command_line(in.argv);
+  j["git"] = git_state(ARMBENCH_SOURCE_DIR);
+  j["git_commit"] = j["git"]["commit"];
+  j["build"] = build_info();
+  j["machine"] = machine_info();
   nlohmann::json files = nlohmann::json::array();
   for (const auto& f : in.input_files) {
     files.push_back({{"path", f.string()}, {"sha256", sha256_file(f)}});
@@ -90,10 +98,11 @@ nlohmann::json make_manifest(const ManifestInputs& in) {
   for (const auto& [k, v] : in.extra_versions) versions[k] = v;
   j["library_versions"] = versions;
   j["controllers"] = in.controllers;
+  j["resolved_configuration"] = in.resolved_configuration;
   j["wall_time_s"] = in.wall_time_s;
   j["simulated_time_s"] = in.simulated_time_s;
   j["real_time_factor"] = in.wall_time_s > 0 ? in.simulated_time_s / in.wall_time_s : 0.0;
-  if (!in.command_line.empty()) j["command_line"] = in.command_line;
+  j["finished_utc"] = utc_now();
   return j;
 }
 

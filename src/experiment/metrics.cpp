@@ -74,8 +74,9 @@ std::vector<MetricsRow> compute_metrics(const std::string& case_name, const Cycl
 }
 
 std::string format_metrics_row(const MetricsRow& r) {
-  std::string s = r.case_name + "," + r.controller + "," + std::to_string(r.cycle) + "," + r.channel + "," + r.unit +
-                  "," + fixed(r.max_abs_error) + "," + fixed(r.rms_error) + ",";
+  std::string s = r.case_name + "," + r.controller + "," + std::to_string(r.cycle) + "," +
+                  (r.reported ? "true" : "false") + "," + r.channel + "," + r.unit + "," + fixed(r.max_abs_error) +
+                  "," + fixed(r.rms_error) + ",";
   if (r.control_tv) s += fixed(*r.control_tv);
   s += ",";
   if (r.control_max_abs) s += fixed(*r.control_max_abs);
@@ -102,18 +103,21 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& file) {
     ++lineno;
     if (line.empty()) continue;
     const std::vector<std::string> c = split_csv(line);
-    if (c.size() != 9) throw ConfigError(file.string(), lineno, "", line, "expected 9 columns");
+    if (c.size() != 10) throw ConfigError(file.string(), lineno, "", line, "expected 10 columns");
+    if (c[3] != "true" && c[3] != "false")
+      throw ConfigError(file.string(), lineno, "reported", c[3], "expected true or false");
     try {
       MetricsRow r;
       r.case_name = c[0];
       r.controller = c[1];
       r.cycle = std::stoi(c[2]);
-      r.channel = c[3];
-      r.unit = c[4];
-      r.max_abs_error = std::stod(c[5]);
-      r.rms_error = std::stod(c[6]);
-      if (!c[7].empty()) r.control_tv = std::stod(c[7]);
-      if (!c[8].empty()) r.control_max_abs = std::stod(c[8]);
+      r.reported = c[3] == "true";
+      r.channel = c[4];
+      r.unit = c[5];
+      r.max_abs_error = std::stod(c[6]);
+      r.rms_error = std::stod(c[7]);
+      if (!c[8].empty()) r.control_tv = std::stod(c[8]);
+      if (!c[9].empty()) r.control_max_abs = std::stod(c[9]);
       rows.push_back(r);
     } catch (const std::logic_error&) {
       throw ConfigError(file.string(), lineno, "", line, "malformed number");

@@ -1,6 +1,7 @@
 #pragma once
 // Tracking metrics of one cycle, in the metrics.csv schema shared by the simulator runner and the
-// hardware target:  case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs
+// hardware target (csv_columns::kMetricsHeader):
+//   case,controller,cycle,reported,channel,error_unit,max_abs_error,rms_error,control_tv_V,control_max_abs_V
 //
 // Inputs : a CycleRecord (controller units, volts).
 // Outputs: one MetricsRow per channel: J1..J6 always, X/Y/Z (tool point, mm) for Cartesian cases.
@@ -8,12 +9,15 @@
 //   rms_error       = sqrt(1/K sum_k e(k)^2) over all K samples of the cycle
 //   control_tv      = sum_{k>=1} |u(k) - u(k-1)|  (total variation of the command, V; empty for X/Y/Z)
 //   control_max_abs = max_k |u(k)|                (V; empty for X/Y/Z)
+//   reported        = true on the rows of the cycle the paper reports (the controller's `cycles`
+//                     in the case file: Case 1 SOFC 5, SFRBFNC 2; set by the runner, false here)
 // Numbers are printed with a fixed format ("%.6f") so the same run gives a byte-identical file.
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/csv_columns.hpp"
 #include "experiment/cycle_record.hpp"
 
 namespace armbench::experiment {
@@ -24,10 +28,10 @@ struct MetricsRow {
   std::string channel, unit;
   double max_abs_error = 0.0, rms_error = 0.0;
   std::optional<double> control_tv, control_max_abs;
+  bool reported = false;  ///< the cycle the paper's comparison uses (written after `cycle`)
 };
 
-inline constexpr const char* kMetricsHeader =
-    "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs";
+inline constexpr const char* kMetricsHeader = csv_columns::kMetricsHeader;
 
 std::vector<MetricsRow> compute_metrics(const std::string& case_name, const CycleRecord& record);
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include "common/csv_columns.hpp"
+
 namespace armbench::experiment {
 
 namespace {
@@ -117,9 +119,31 @@ std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs) 
   return out;
 }
 
-std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
-  std::vector<ClaimResult> out;
-  // Claim 1: SFRBFNC beats SOFC on max and RMS error for every channel the paper reports.
+namespace {
+
+ClaimResult claim_header(std::string id, const std::string& case_name, const std::string& channel, std::string metric,
+                         std::string statement) {
+  ClaimResult c;
+  c.id = std::move(id);
+  c.case_name = case_name;
+  c.channel = channel;
+  c.metric = std::move(metric);
+  c.statement = std::move(statement);
+  return c;
+}
+
+/// Fills the verdict "SFRBFNC's number < SOFC's" and the numbers behind it.
+void compare_numbers(ClaimResult& c, double sofc, double sfrbfnc, int sofc_cycle, int sfrbfnc_cycle) {
+  c.evaluated = true;
+  c.holds = sfrbfnc < sofc;
+  c.sofc = sofc;
+  c.sfrbfnc = sfrbfnc;
+  c.sofc_cycle = sofc_cycle;
+  c.sfrbfnc_cycle = sfrbfnc_cycle;
+}
+
+// Claim 1: SFRBFNC beats SOFC on max and RMS error for every channel the paper reports.
+void error_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult>& out) {
   std::set<std::pair<std::string, std::string>> channels;
   for (const PaperValue& p : paper_results()) channels.insert({p.case_name, p.channel});
   for (const auto& [case_name, channel] : channels) {
@@ -127,16 +151,15 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
     const MetricsRow* s = run ? reported_metric(*run, "sofc", channel) : nullptr;
     const MetricsRow* f = run ? reported_metric(*run, "sfrbfnc", channel) : nullptr;
     for (int which = 0; which < 2; ++which) {
-      const char* metric = which == 0 ? "max" : "rms";
-      ClaimResult c;
-      c.id = case_name + "." + channel + "." + metric;
-      c.statement =
-          std::string("SFRBFNC ") + metric + " error < SOFC " + metric + " error (" + case_name + " " + channel + ")";
+      const std::string metric = which == 0 ? "max" : "rms";
+      ClaimResult c = claim_header(
+          case_name + "." + channel + "." + metric, case_name, channel, which == 0 ? "max_abs_error" : "rms_error",
+          "SFRBFNC " + metric + " error < SOFC " + metric + " error (" + case_name + " " + channel + ")");
       if (s && f) {
         const double vs = which == 0 ? s->max_abs_error : s->rms_error;
         const double vf = which == 0 ? f->max_abs_error : f->rms_error;
-        c.evaluated = true;
-        c.holds = vf < vs;
+        compare_numbers(c, vs, vf, s->cycle, f->cycle);
+        c.unit = s->unit;
         c.numbers = "sfrbfnc " + num(vf) + " vs sofc " + num(vs) + " " + s->unit + " (cycles " +
                     std::to_string(f->cycle) + " / " + std::to_string(s->cycle) + ")";
       } else {
@@ -145,45 +168,58 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
       out.push_back(c);
     }
   }
-  // Claim 2: SFRBFNC needs fewer learning cycles than SOFC (Case 1).
-  {
-    ClaimResult c;
-    c.id = "case1.cycles";
-    c.statement = "SFRBFNC needs fewer learning cycles than SOFC to reach reasonable performance (Case 1)";
-    const CaseRun* run = find_run(runs, "case1");
-    const std::vector<std::string> ch = {"J1", "J2", "J3", "J4", "J5"};
-    const auto cs = run ? cycles_to_reasonable(run->rows, "sofc", ch) : std::nullopt;
-    const auto cf = run ? cycles_to_reasonable(run->rows, "sfrbfnc", ch) : std::nullopt;
-    if (cs && cf) {
-      c.evaluated = true;
-      c.holds = *cf < *cs;
-      c.numbers = "sfrbfnc " + std::to_string(*cf) + " of " + std::to_string(max_cycle(run->rows, "sfrbfnc")) +
-                  " vs sofc " + std::to_string(*cs) + " of " + std::to_string(max_cycle(run->rows, "sofc")) +
-                  " cycles (first cycle with every J1..J5 RMS within 10 % of its best)";
-    } else {
-      c.numbers = "needs a multi-cycle Case 1 run of both controllers";
-    }
-    out.push_back(c);
+}
+
+// Claim 2: SFRBFNC needs fewer learning cycles than SOFC (Case 1). The cycles of the numbers are
+// the cycles run (the criterion looks at the whole run).
+ClaimResult cycles_claim(const std::vector<CaseRun>& runs) {
+  ClaimResult c =
+      claim_header("case1.cycles", "case1", "J1-J5", "cycles_to_reasonable",
+                   "SFRBFNC needs fewer learning cycles than SOFC to reach reasonable performance (Case 1)");
+  c.unit = "cycles";
+  const CaseRun* run = find_run(runs, "case1");
+  const std::vector<std::string> ch = {"J1", "J2", "J3", "J4", "J5"};
+  const auto cs = run ? cycles_to_reasonable(run->rows, "sofc", ch) : std::nullopt;
+  const auto cf = run ? cycles_to_reasonable(run->rows, "sfrbfnc", ch) : std::nullopt;
+  if (cs && cf) {
+    const int ns = max_cycle(run->rows, "sofc"), nf = max_cycle(run->rows, "sfrbfnc");
+    compare_numbers(c, *cs, *cf, ns, nf);
+    c.numbers = "sfrbfnc " + std::to_string(*cf) + " of " + std::to_string(nf) + " vs sofc " + std::to_string(*cs) +
+                " of " + std::to_string(ns) + " cycles (first cycle with every J1..J5 RMS within 10 % of its best)";
+  } else {
+    c.numbers = "needs a multi-cycle Case 1 run of both controllers";
   }
-  // Claim 3: SFRBFNC's control voltage varies less (control_tv) on the joints the paper plots.
+  return c;
+}
+
+// Claim 3: SFRBFNC's control voltage varies less (control_tv) on the joints the paper plots.
+void control_tv_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult>& out) {
   const std::vector<std::pair<std::string, std::string>> tv_channels = {
       {"case1", "J3"}, {"case2", "J1"}, {"case2", "J2"}, {"case3", "J4"}, {"case3", "J5"}};
   for (const auto& [case_name, channel] : tv_channels) {
-    ClaimResult c;
-    c.id = case_name + "." + channel + ".control_tv";
-    c.statement = "SFRBFNC control_tv < SOFC control_tv (" + case_name + " " + channel + ")";
+    ClaimResult c = claim_header(case_name + "." + channel + ".control_tv", case_name, channel, "control_tv",
+                                 "SFRBFNC control_tv < SOFC control_tv (" + case_name + " " + channel + ")");
+    c.unit = "V";
     const CaseRun* run = find_run(runs, case_name);
     const MetricsRow* s = run ? reported_metric(*run, "sofc", channel) : nullptr;
     const MetricsRow* f = run ? reported_metric(*run, "sfrbfnc", channel) : nullptr;
     if (s && f && s->control_tv && f->control_tv) {
-      c.evaluated = true;
-      c.holds = *f->control_tv < *s->control_tv;
+      compare_numbers(c, *s->control_tv, *f->control_tv, s->cycle, f->cycle);
       c.numbers = "sfrbfnc " + num(*f->control_tv, "%.4f") + " V vs sofc " + num(*s->control_tv, "%.4f") + " V";
     } else {
       c.numbers = "missing in this run";
     }
     out.push_back(c);
   }
+}
+
+}  // namespace
+
+std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
+  std::vector<ClaimResult> out;
+  error_claims(runs, out);
+  out.push_back(cycles_claim(runs));
+  control_tv_claims(runs, out);
   return out;
 }
 
@@ -198,10 +234,14 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
 }
 
 std::string claims_csv(const std::vector<ClaimResult>& claims) {
-  std::string s = "claim,statement,result,numbers\n";
+  // Missing numbers are empty cells (NaN to pandas); holds is empty when the claim was not evaluated.
+  auto value = [](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
+  auto cycle = [](const std::optional<int>& c) { return c ? std::to_string(*c) : std::string(); };
+  std::string s = std::string(csv_columns::kClaimsHeader) + "\n";
   for (const ClaimResult& c : claims) {
-    s += c.id + ",\"" + c.statement + "\"," + (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated") +
-         ",\"" + c.numbers + "\"\n";
+    s += c.id + "," + c.case_name + "," + c.channel + "," + c.metric + ",\"" + c.statement + "\"," + c.unit + "," +
+         value(c.sofc) + "," + value(c.sfrbfnc) + "," + cycle(c.sofc_cycle) + "," + cycle(c.sfrbfnc_cycle) + "," +
+         (c.evaluated ? (c.holds ? "true" : "false") : "") + "\n";
   }
   return s;
 }

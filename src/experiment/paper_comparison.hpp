@@ -10,6 +10,7 @@
 //                          best RMS of the whole run, on every channel J1..J5 simultaneously"
 //                          (Case 1 long run; also given for J3 alone, the joint of the paper's Fig. 6)
 //   evaluate_claims()      each of the paper's claims as pass/fail with its numbers
+//   claims_csv()           csv_columns::kClaimsHeader: numbers as numeric columns, holds as true/false
 #include <map>
 #include <optional>
 #include <string>
@@ -49,10 +50,16 @@ std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs);
 
 struct ClaimResult {
   std::string id;         ///< short key, e.g. "case2.J1.max"
+  std::string case_name;  ///< case1..case3
+  std::string channel;    ///< J1..J5, X/Y/Z, or "J1-J5" for the cycle-count claim
+  std::string metric;     ///< max_abs_error, rms_error, control_tv, cycles_to_reasonable
   std::string statement;  ///< what the paper claims
+  std::string unit;       ///< of sofc / sfrbfnc: mm, deg, V or cycles
   bool holds = false;
   bool evaluated = false;  ///< false when the numbers needed are missing
-  std::string numbers;     ///< the numbers behind the verdict
+  std::optional<double> sofc, sfrbfnc;            ///< the two numbers compared
+  std::optional<int> sofc_cycle, sfrbfnc_cycle;   ///< the cycle each number belongs to (cycle count: cycles run)
+  std::string numbers;     ///< the same numbers as prose, for the README and the console
 };
 std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs);
 

@@ -16,7 +16,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o) {
     ro.out = o.out / name;
     ro.quiet = o.quiet;
     ro.jobs = o.jobs;
-    ro.command_line = o.command_line;
+    ro.argv = o.argv;
     result.cases.push_back(run_case(o.experiments_dir / (std::string(name) + ".yaml"), ro));
     result.simulated_time_s += result.cases.back().simulated_time_s;
   }

@@ -20,7 +20,7 @@ struct ReproduceOptions {
   std::filesystem::path out;
   bool quiet = false;
   int jobs = 2;
-  std::string command_line;
+  std::vector<std::string> argv;  ///< the program's argv as given, for the manifests
 };
 
 struct ReproduceResult {

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/csv_columns.hpp"
+
 namespace armbench::experiment {
 
 namespace {
@@ -16,14 +18,18 @@ void append_fixed(std::string& line, double v) {
 }  // namespace
 
 std::string timeseries_header(bool cartesian) {
-  std::string h = "t";
+  std::string h(csv_columns::kTime);
+  auto add = [&h](const std::string& name) {
+    h.push_back(',');
+    h.append(name);
+  };
   for (std::size_t j = 0; j < kNumJoints; ++j) {
-    const std::string p(kJointLabels[j]);
-    for (const char* s : {"_ref", "_meas", "_err", "_u", "_u_fuzzy", "_u_net"}) h += "," + p + s;
+    for (const char* q : {"ref", "meas", "err"}) add(csv_columns::joint_position(j, q));
+    for (const char* q : {"u", "u_fuzzy", "u_net"}) add(csv_columns::joint_voltage(j, q));
   }
   if (cartesian) {
     for (const char* a : {"X", "Y", "Z"})
-      for (const char* s : {"_ref", "_meas", "_err"}) h += std::string(",") + a + s;
+      for (const char* q : {"ref", "meas", "err"}) add(csv_columns::tool_position(a, q));
   }
   return h;
 }

@@ -3,8 +3,9 @@
 // scripts/plot and the hardware comparison.
 //
 // Inputs : a CycleRecord.
-// Output : columns  t, then for J1..J6: J<i>_ref,J<i>_meas,J<i>_err,J<i>_u,J<i>_u_fuzzy,J<i>_u_net
-//          (mm or deg; volts), then for Cartesian cases X_ref,X_meas,X_err,Y_...,Z_... (tool, mm).
+// Output : columns  t_s, then for J1..J6: J<i>_ref_<u>,J<i>_meas_<u>,J<i>_err_<u> (<u> = mm or deg),
+//          J<i>_u_V,J<i>_u_fuzzy_V,J<i>_u_net_V, then for Cartesian cases X_ref_mm,X_meas_mm,X_err_mm,
+//          Y_...,Z_... (tool point, mm); the names come from common/csv_columns.hpp.
 //          Fixed "%.6f" formatting (std::to_chars), so identical runs give identical bytes.
 #include <filesystem>
 #include <string>

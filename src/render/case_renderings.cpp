@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -61,6 +62,14 @@ std::string format(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
+}
+
+void say(const RenderOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void ensure_dir(const std::filesystem::path& dir) {
@@ -259,6 +268,7 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
   cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
   const std::string label = case_name + "  " + controller + "  CYCLE " + cycle_text;
 
+  auto phase = std::chrono::steady_clock::now();
   if (options.stills) {
     GlSceneRenderer still_renderer(options.surface_factory, options.width, options.height, options.still_supersample);
     report.renderer = still_renderer.renderer_name();
@@ -269,8 +279,10 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
       write_png(image, out_dir / name);
       report.files.push_back(out_dir / name);
     }
+    say(options, "stills: 2 PNG, " + format("%.1f", seconds_since(phase)) + " s");
   }
 
+  phase = std::chrono::steady_clock::now();
   if (options.frames) {
     const std::filesystem::path frames_dir = out_dir / "frames";
     ensure_dir(frames_dir);
@@ -285,6 +297,10 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
           render_run_sample(frame_renderer, robot, run, k, options, label + "  T = " + format("%.3f", run.t[k]) + " S");
       std::snprintf(name, sizeof name, "frame_%05zu.png", f);
       write_png(image, frames_dir / name, /*fast=*/true);
+      if ((f + 1) % std::max<std::size_t>(1, (samples.size() + 3) / 4) == 0 || f + 1 == samples.size())
+        say(options, "frames: " + std::to_string(f + 1) + "/" + std::to_string(samples.size()) + " PNG (" +
+                         std::to_string((f + 1) * 100 / samples.size()) + " %), " +
+                         format("%.1f", seconds_since(phase)) + " s");
     }
     report.frame_count = samples.size();
     if (!options.video) {
@@ -295,9 +311,12 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
       // The playback rate that makes the video real time for the frames actually chosen.
       const double duration = run.t.back() - run.t.front();
       const double rate = duration > 0.0 ? static_cast<double>(samples.size() - 1) / duration : options.frame_rate;
+      const auto encode_start = std::chrono::steady_clock::now();
       encode_mp4(frames_dir, rate, out_dir / "motion.mp4");
       report.files.push_back(out_dir / "motion.mp4");
       report.video_status = "written";
+      say(options, "video: motion.mp4 from " + std::to_string(samples.size()) + " frames at " + format("%.1f", rate) +
+                       " frames/s, encoded in " + format("%.1f", seconds_since(encode_start)) + " s");
     }
   } else {
     report.video_status = "no frames requested";

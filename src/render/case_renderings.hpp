@@ -17,6 +17,7 @@
 // Errors : every failure is a RenderError (distinct type, so a caller can report it and keep
 //          the rest of a reproduction); PNGs are written atomically (tmp + rename).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ struct RenderOptions {
   Camera camera = default_robot_camera();
   SurfaceFactory surface_factory = osmesa_surface_factory();
   std::filesystem::path out_dir;  ///< empty: the case directory
+  /// Called with one progress line per phase (stills, every quarter of the frames, the video),
+  /// each with its units ("frames: 100/201 (50 %), 2.1 s"); empty: silent.
+  std::function<void(const std::string&)> progress;
 };
 
 struct CaseRenderingReport {

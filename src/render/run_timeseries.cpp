@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 
+#include "common/csv_columns.hpp"
 #include "render/render_error.hpp"
 
 namespace armbench::render {
@@ -45,29 +46,30 @@ RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
     }
     return it->second;
   };
-  const std::size_t t_col = *find("t", true);
+  const std::size_t t_col = *find(std::string(csv_columns::kTime), true);
   std::array<std::optional<std::size_t>, kNumJoints> ref_col, meas_col;
   bool any_joint = false;
   for (std::size_t j = 0; j < kNumJoints; ++j) {
-    const std::string label(kJointLabels[j]);
-    ref_col[j] = find(label + "_ref", false);
-    meas_col[j] = find(label + "_meas", false);
+    const std::string ref_name = csv_columns::joint_position(j, "ref"), meas_name = csv_columns::joint_position(j, "meas");
+    ref_col[j] = find(ref_name, false);
+    meas_col[j] = find(meas_name, false);
     if (ref_col[j].has_value() != meas_col[j].has_value())
-      throw RenderError(csv.string() + ":1: column " + label + (ref_col[j] ? "_meas" : "_ref") + " is missing");
+      throw RenderError(csv.string() + ":1: column " + (ref_col[j] ? meas_name : ref_name) + " is missing");
     any_joint = any_joint || meas_col[j].has_value();
   }
-  if (!any_joint) throw RenderError(csv.string() + ":1: missing column 'J1_meas' (no joint columns at all)");
+  if (!any_joint) throw RenderError(csv.string() + ":1: missing column '" + csv_columns::joint_position(0, "meas") +
+                                       "' (no joint columns at all)");
   std::array<std::optional<std::size_t>, 3> tref_col, tmeas_col;
   const char* axes[3] = {"X", "Y", "Z"};
   int tool_cols = 0;
   for (std::size_t a = 0; a < 3; ++a) {
-    tref_col[a] = find(std::string(axes[a]) + "_ref", false);
-    tmeas_col[a] = find(std::string(axes[a]) + "_meas", false);
+    tref_col[a] = find(csv_columns::tool_position(axes[a], "ref"), false);
+    tmeas_col[a] = find(csv_columns::tool_position(axes[a], "meas"), false);
     tool_cols += tref_col[a].has_value() + tmeas_col[a].has_value();
   }
   if (tool_cols != 0 && tool_cols != 6)
     throw RenderError(csv.string() +
-                      ":1: incomplete tool columns (need all of X_ref,X_meas,Y_ref,Y_meas,Z_ref,Z_meas)");
+                      ":1: incomplete tool columns (need all of X_ref_mm,X_meas_mm,Y_ref_mm,Y_meas_mm,Z_ref_mm,Z_meas_mm)");
   run.has_tool = tool_cols == 6;
 
   std::size_t line_no = 1;

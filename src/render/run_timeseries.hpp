@@ -1,11 +1,11 @@
 #pragma once
 // Reads a recorded run (results/<case>/timeseries_<controller>_c<cycle>.csv, the shared-design
-// columns) back for drawing: time, reference and measured joint positions, tool paths.
+// columns of common/csv_columns.hpp) back for drawing: time, reference and measured joint positions, tool paths.
 //
 // Inputs : the CSV path, or a case directory + controller (+ cycle, default: the last one).
 // Outputs: RunTimeseries in controller units (mm for J1, deg for J2..J6; tool point in mm), as
 //          written. Joints without columns (a run that records only J1..J5) read as 0.
-// Errors : RenderError naming the file, line and column (missing file, no t / J<i>_meas column,
+// Errors : RenderError naming the file, line and column (missing file, no t_s / J<i>_meas_<unit> column,
 //          a cell that is not a finite number, a ragged row, no data rows).
 #include <array>
 #include <filesystem>

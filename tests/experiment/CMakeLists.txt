@@ -38,3 +38,19 @@ foreach(t RegressionGate.AllCasesWithinThresholds PaperClaims.ReportedWithTheirN
   set_tests_properties(experiment.${t} PROPERTIES FIXTURES_REQUIRED armbench_reproduction LABELS "regression"
                        ENVIRONMENT "ARMBENCH_REGRESSION_DIR=${ARMBENCH_REGRESSION_DIR}")
 endforeach()
+
+# A fresh reproduction's files match the data dictionary (results/DATA.md), whatever is committed.
+add_test(NAME experiment.fresh_results_match_the_data_dictionary
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/results/check_results_data.py
+                 ${ARMBENCH_REGRESSION_DIR} ${PROJECT_SOURCE_DIR}/results/DATA.md)
+set_tests_properties(experiment.fresh_results_match_the_data_dictionary PROPERTIES
+  FIXTURES_REQUIRED armbench_reproduction LABELS "regression;results")
+# The manifest records the exact argv (options such as --controllers, --cycles, --seed, --no-render
+# included), git describe --dirty, build, machine, the resolved configuration and the version.
+set(_prov_out ${CMAKE_CURRENT_BINARY_DIR}/provenance_run)
+add_test(NAME experiment.manifest_records_exact_argv_and_provenance
+         COMMAND sh -c "rm -rf \"$2\" && \"$1\" run \"$3\" --out \"$2\" --controllers pid,sofc --cycles 1 --seed 7 --no-render --quiet && /usr/bin/python3 \"$4\" \"$1\" \"$2\" \"$1\" run \"$3\" --out \"$2\" --controllers pid,sofc --cycles 1 --seed 7 --no-render --quiet"
+                 sh $<TARGET_FILE:armbench> ${_prov_out} ${PROJECT_SOURCE_DIR}/experiments/case1.yaml
+                 ${PROJECT_SOURCE_DIR}/tests/results/check_manifest.py)
+set_tests_properties(experiment.manifest_records_exact_argv_and_provenance PROPERTIES
+  LABELS "simulation;results" TIMEOUT 300 PASS_REGULAR_EXPRESSION "12 checks, 0 findings")

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "common/config_error.hpp"
+#include "experiment/cli_support.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/paper_comparison.hpp"
@@ -65,20 +67,33 @@ TEST(Metrics, HandComputedValues) {
   EXPECT_DOUBLE_EQ(rows[6].max_abs_error, 2.0);
   EXPECT_DOUBLE_EQ(rows[6].rms_error, std::sqrt(5.0 / 3.0));
   EXPECT_FALSE(rows[6].control_tv.has_value());
-  EXPECT_EQ(format_metrics_row(rows[0]), "case3,sofc,3,J1,mm,2.000000,1.322876,7.000000,3.000000");
-  EXPECT_EQ(format_metrics_row(rows[6]), "case3,sofc,3,X,mm,2.000000,1.290994,,");
+  EXPECT_EQ(format_metrics_row(rows[0]), "case3,sofc,3,false,J1,mm,2.000000,1.322876,7.000000,3.000000");
+  EXPECT_EQ(format_metrics_row(rows[6]), "case3,sofc,3,false,X,mm,2.000000,1.290994,,");
+  MetricsRow reported = rows[0];
+  reported.reported = true;
+  EXPECT_EQ(format_metrics_row(reported).substr(0, 20), "case3,sofc,3,true,J1");
 }
 
 TEST(Metrics, CsvRoundTripAndExactHeader) {
   const auto dir = scratch("metrics_csv");
-  const auto rows = compute_metrics("case3", small_record(true));
+  auto rows = compute_metrics("case3", small_record(true));
+  rows[2].reported = true;
   write_metrics_csv(dir / "metrics.csv", rows);
   const std::string text = read_text(dir / "metrics.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')),
-            "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs");
+            "case,controller,cycle,reported,channel,error_unit,max_abs_error,rms_error,control_tv_V,control_max_abs_V");
   const auto back = read_metrics_csv(dir / "metrics.csv");
   ASSERT_EQ(back.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(format_metrics_row(back[i]), format_metrics_row(rows[i]));
+  EXPECT_TRUE(back[2].reported);
+  EXPECT_FALSE(back[1].reported);
+  write_text(dir / "bad.csv", text.substr(0, text.find('\n') + 1) + "case3,sofc,3,yes,J1,mm,1,1,1,1\n");
+  try {
+    read_metrics_csv(dir / "bad.csv");
+    ADD_FAILURE() << "a reported cell other than true/false must be rejected";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("yes"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Timeseries, HeaderAndValues) {
@@ -86,13 +101,16 @@ TEST(Timeseries, HeaderAndValues) {
   write_timeseries_csv(dir / timeseries_file_name("sofc", 3), small_record(true));
   const std::string text = read_text(dir / "timeseries_sofc_c3.csv");
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_EQ(header.rfind("t,J1_ref,J1_meas,J1_err,J1_u,J1_u_fuzzy,J1_u_net,J2_ref", 0), 0u) << header;
-  EXPECT_NE(header.find("J6_u_net,X_ref,X_meas,X_err,Y_ref,Y_meas,Y_err,Z_ref,Z_meas,Z_err"), std::string::npos);
+  EXPECT_EQ(header.rfind("t_s,J1_ref_mm,J1_meas_mm,J1_err_mm,J1_u_V,J1_u_fuzzy_V,J1_u_net_V,J2_ref_deg", 0), 0u)
+      << header;
+  EXPECT_NE(header.find("J6_u_net_V,X_ref_mm,X_meas_mm,X_err_mm,Y_ref_mm,Y_meas_mm,Y_err_mm,Z_ref_mm,Z_meas_mm,Z_err_mm"),
+            std::string::npos);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), 1 + 36 + 9 - 1);
   // Second data row: t = 0.005, J1 ref 10, meas 12, err -2, u 3, fuzzy 2.75, net 0.25.
   const auto l2 = text.find('\n', text.find('\n') + 1) + 1;
   EXPECT_EQ(text.substr(l2, 66), "0.005000,10.000000,12.000000,-2.000000,3.000000,2.750000,0.250000,");
   EXPECT_EQ(timeseries_header(false).find("X_ref"), std::string::npos);
+  EXPECT_NE(timeseries_header(false).find("J3_err_deg"), std::string::npos);
 }
 
 TEST(StagingDir, CommitPublishesAndReplaces) {
@@ -142,6 +160,32 @@ TEST(Manifest, Sha256OfAKnownString) {
   EXPECT_THROW(sha256_file(dir / "none.txt"), std::runtime_error);
 }
 
+TEST(Manifest, RecordsArgvProvenanceAndAStableIdentification) {
+  const auto dir = scratch("manifest");
+  write_text(dir / "in.yaml", "x: 1\n");
+  ManifestInputs in;
+  in.case_name = "case9";
+  in.input_files = {dir / "in.yaml"};
+  in.argv = {"build/release/armbench", "run", "case 9.yaml", "--seed", "7"};
+  in.resolved_configuration = {{"plant", {{"physics_dt", 0.0005}}}};
+  const nlohmann::json m = make_manifest(in);
+  EXPECT_EQ(m.at("tool"), "armbench");
+  EXPECT_EQ(m.at("format_version"), kManifestFormatVersion);
+  EXPECT_EQ(m.at("argv").get<std::vector<std::string>>(), in.argv);
+  EXPECT_EQ(m.at("command_line"), "build/release/armbench run 'case 9.yaml' --seed 7");
+  EXPECT_TRUE(m.at("git").contains("describe"));
+  EXPECT_EQ(m.at("git_commit"), m.at("git").at("commit"));
+  EXPECT_FALSE(m.at("build").at("compiler").get<std::string>().empty());
+  EXPECT_GE(m.at("machine").at("logical_cores").get<int>(), 1);
+  EXPECT_EQ(m.at("resolved_configuration").at("plant").at("physics_dt"), 0.0005);
+  EXPECT_EQ(m.at("armbench_version"), m.at("build").at("armbench_version"));
+}
+
+TEST(CliSupport, CommandLineQuotesWhatAShellWouldSplit) {
+  EXPECT_EQ(join_command_line({"armbench", "run", "a b.yaml", "it's", "--out", "x/y", ""}),
+            "armbench run 'a b.yaml' 'it'\\''s' --out x/y ''");
+}
+
 std::vector<MetricsRow> learning_rows(const std::string& controller, const std::vector<double>& j3_rms) {
   std::vector<MetricsRow> rows;
   for (std::size_t c = 0; c < j3_rms.size(); ++c)
@@ -181,6 +225,18 @@ TEST(PaperComparison, ClaimsFollowTheNumbers) {
     }
   }
   EXPECT_TRUE(saw_j3_max && saw_cycles);
+  // claims.csv: the same numbers as numeric columns and a boolean verdict.
+  const std::string csv = claims_csv(claims);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "claim,case,channel,metric,statement,unit,sofc,sfrbfnc,sofc_cycle,sfrbfnc_cycle,holds");
+  EXPECT_NE(csv.find("\ncase1.J3.max,case1,J3,max_abs_error,\"SFRBFNC max error < SOFC max error (case1 J3)\",deg,"
+                     "0.400000,0.200000,5,2,true\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\ncase2.J1.max,case2,J1,max_abs_error,\"SFRBFNC max error < SOFC max error (case2 J1)\",,,,,,\n"),
+            std::string::npos)
+      << "a claim that could not be evaluated has empty numbers and an empty verdict\n"
+      << csv;
   const auto cmp = compare_with_paper(runs);
   const auto it = std::find_if(cmp.begin(), cmp.end(), [](const ComparisonRow& r) {
     return r.case_name == "case1" && r.controller == "sfrbfnc" && r.metric == "rms_error";

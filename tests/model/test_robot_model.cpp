@@ -75,7 +75,9 @@ TEST(RobotModel, MassesArePlausible) {
   const double carriage_plate = 3.0;
   const double arm = m.moving_mass() - carriage_plate;
   EXPECT_NEAR(arm, 19.0, 0.5);
-  EXPECT_GT(m.total_mass(), m.moving_mass());
+  // The rail (base_link) is fixed to the world and carries no <inertial> (KDL rejects a root
+  // inertia; its mass never enters the fixed-base dynamics): every kilogram moves.
+  EXPECT_DOUBLE_EQ(m.total_mass(), m.moving_mass());
   for (const auto& l : m.links) {
     EXPECT_GE(l.mass, 0.0) << l.name;
     if (l.name != "tool_point") {

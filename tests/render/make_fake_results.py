@@ -15,15 +15,20 @@ import shutil
 import sys
 
 JOINTS = ["J%d" % i for i in range(1, 7)]
-SUFFIX = ["ref", "meas", "err", "u", "u_fuzzy", "u_net"]
+UNIT = {"J1": "mm", "J2": "deg", "J3": "deg", "J4": "deg", "J5": "deg", "J6": "deg"}
+# The paper's reported cycle per controller (metrics.csv "reported"); 1 for the others.
+REPORTED = {"sofc": 5, "sfrbfnc": 2}
 RATE = 200
 N = 200
 
 
 def header(cartesian):
-    h = ["t"] + ["%s_%s" % (j, s) for j in JOINTS for s in SUFFIX]
+    h = ["t_s"]
+    for j in JOINTS:
+        h += ["%s_%s_%s" % (j, q, UNIT[j]) for q in ("ref", "meas", "err")]
+        h += ["%s_%s_V" % (j, q) for q in ("u", "u_fuzzy", "u_net")]
     if cartesian:
-        h += ["%s_%s" % (a, s) for a in "XYZ" for s in ("ref", "meas", "err")]
+        h += ["%s_%s_mm" % (a, s) for a in "XYZ" for s in ("ref", "meas", "err")]
     return h
 
 
@@ -40,7 +45,7 @@ def square_point(f):
 def write_case(out, case, runs, cartesian):
     d = os.path.join(out, case)
     os.makedirs(d)
-    metrics = ["case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs"]
+    metrics = ["case,controller,cycle,reported,channel,error_unit,max_abs_error,rms_error,control_tv_V,control_max_abs_V"]
     for controller, cycle, scale in runs:
         rows = []
         errs = {k: [] for k in JOINTS + ["X", "Y", "Z"]}
@@ -80,7 +85,9 @@ def write_case(out, case, runs, cartesian):
                 umax = "%.6f" % max(abs(v) for v in u)
             else:
                 tv, umax = "", ""
-            metrics.append("%s,%s,%d,%s,%s,%.6f,%.6f,%s,%s" % (case, controller, cycle, ch, unit, mx, rms, tv, umax))
+            reported = "true" if cycle == (REPORTED.get(controller, 1) if case == "case1" else 1) else "false"
+            metrics.append("%s,%s,%d,%s,%s,%s,%.6f,%.6f,%s,%s" % (case, controller, cycle, reported, ch, unit, mx, rms,
+                                                              tv, umax))
     with open(os.path.join(d, "metrics.csv"), "w") as fh:
         fh.write("\n".join(metrics) + "\n")
 

@@ -39,7 +39,8 @@ std::string render_error_message(F&& f) {
 void write_file(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 const std::string kHeader =
-    "t,J1_ref,J1_meas,J1_err,J1_u,J1_u_fuzzy,J1_u_net,J2_ref,J2_meas,J2_err,J2_u,J2_u_fuzzy,J2_u_net";
+    "t_s,J1_ref_mm,J1_meas_mm,J1_err_mm,J1_u_V,J1_u_fuzzy_V,J1_u_net_V,J2_ref_deg,J2_meas_deg,J2_err_deg,J2_u_V,"
+    "J2_u_fuzzy_V,J2_u_net_V";
 
 TEST(RenderErrors, FailingContextFactoryIsARenderError) {
   const SurfaceFactory no_context = [](int, int) -> std::unique_ptr<RenderSurface> {
@@ -102,15 +103,15 @@ TEST(RenderErrors, MalformedCsvNamesLineAndColumn) {
   write_file(dir / "bad_number.csv", kHeader + "\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0.005,1,abc,0,0,0,0,2,2,0,0,0,0\n");
   const std::string msg = render_error_message([&] { read_run_timeseries(dir / "bad_number.csv"); });
   EXPECT_NE(msg.find(":3:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("J1_meas"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("J1_meas_mm"), std::string::npos) << msg;
   EXPECT_NE(msg.find("abc"), std::string::npos) << msg;
 
   write_file(dir / "nan.csv", kHeader + "\n0,nan,0,0,0,0,0,0,0,0,0,0,0\n");
-  EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "nan.csv"); }).find("J1_ref"), std::string::npos);
+  EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "nan.csv"); }).find("J1_ref_mm"), std::string::npos);
   write_file(dir / "ragged.csv", kHeader + "\n0,0,0\n");
   EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "ragged.csv"); }).find("3 cells"), std::string::npos);
-  write_file(dir / "no_t.csv", "time,J1_ref,J1_meas\n0,0,0\n");
-  EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "no_t.csv"); }).find("'t'"), std::string::npos);
+  write_file(dir / "no_t.csv", "time,J1_ref_mm,J1_meas_mm\n0,0,0\n");
+  EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "no_t.csv"); }).find("'t_s'"), std::string::npos);
   write_file(dir / "empty.csv", kHeader + "\n");
   EXPECT_NE(render_error_message([&] { read_run_timeseries(dir / "empty.csv"); }).find("no data rows"),
             std::string::npos);
@@ -120,9 +121,9 @@ TEST(RunTimeseries, ReadsColumnsByNameAndMissingJointsAsZero) {
   const fs::path dir = scratch("good_csv");
   // Columns in a different order than usual, J3..J6 absent, tool columns present.
   write_file(dir / "timeseries_sfrbfnc_c2.csv",
-             "t,J2_meas,J2_ref,J1_ref,J1_meas,X_ref,X_meas,Y_ref,Y_meas,Z_ref,Z_meas\n"
+             "t_s,J2_meas_deg,J2_ref_deg,J1_ref_mm,J1_meas_mm,X_ref_mm,X_meas_mm,Y_ref_mm,Y_meas_mm,Z_ref_mm,Z_meas_mm\n"
              "0,5,6,1,2,300,301,-400,-401,350,351\n0.005,7,8,3,4,302,303,-402,-403,352,353\n");
-  write_file(dir / "timeseries_sfrbfnc_c10.csv", "t,J1_ref,J1_meas\n0,0,0\n");
+  write_file(dir / "timeseries_sfrbfnc_c10.csv", "t_s,J1_ref_mm,J1_meas_mm\n0,0,0\n");
   EXPECT_EQ(recorded_cycles(dir, "sfrbfnc"), (std::vector<int>{2, 10}));
   EXPECT_EQ(timeseries_path(dir, "sfrbfnc", std::nullopt).filename(), "timeseries_sfrbfnc_c10.csv");
   const RunTimeseries run = read_run_timeseries(timeseries_path(dir, "sfrbfnc", 2));
