@@ -31,7 +31,6 @@ struct RenderArgs {
                                  model = "models/rvm1_slide.urdf";
   std::optional<int> cycle;
   double fps = 25.0;
-  double magnify = 50.0;
   bool reference = false, no_video = false;
 };
 
@@ -73,7 +72,6 @@ int run_render(const RenderArgs& a) {
   opt.cycle = a.cycle;
   opt.pose_from_reference = a.reference;
   opt.frame_rate = a.fps;
-  opt.deviation_magnification = a.magnify;
   opt.video = !a.no_video;
   opt.out_dir = a.out_dir;
   model::RobotModel robot_model;
@@ -119,7 +117,7 @@ int run_render(const RenderArgs& a) {
 std::function<int()> setup(CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub =
-      root.add_subcommand("render", "Render stills, frames, an MP4 and the Case 3 path figure of a recorded run");
+      root.add_subcommand("render", "Render stills, frames and an MP4 of a recorded run (Fig. 10(b) is scripts/plot's)");
   sub->add_option("--case", args->case_dir, "case run directory holding timeseries_<controller>_c<cycle>.csv")
       ->required();
   sub->add_option("--out", args->out_dir, "output directory for the pictures")->required();
@@ -133,9 +131,6 @@ std::function<int()> setup(CLI::App& root) {
   sub->add_option("--size", args->size, "image size WxH in pixels")->capture_default_str();
   sub->add_option("--model", args->model, "URDF of the robot")->capture_default_str();
   sub->add_option("--fps", args->fps, "frames per simulated second of the frame sequence")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub->add_option("--magnify", args->magnify, "magnification of the tool-path deviation in square_paths.png")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_flag("--reference", args->reference, "pose the robot at the reference instead of the measured joints");

@@ -80,9 +80,6 @@ std::function<int()> setup_reproduce(CLI::App& root) {
               experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
           render::RenderOptions ro;
           ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-          // Fig. 10(b) is a plot of scripts/plot (figures/fig10b_case3_square_paths); the stills show
-          // the robot with its tool paths.
-          ro.tool_path_figure = render::RenderOptions::Toggle::Off;
           if (!a->quiet)
             ro.progress = [&c](const std::string& line) {
               std::cerr << "[" << c.case_name << "] render " << line << std::endl;

@@ -68,7 +68,6 @@ std::function<int()> setup_run(CLI::App& root) {
       try {
         render::RenderOptions ro;
         ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-        ro.tool_path_figure = render::RenderOptions::Toggle::Off;  // Fig. 10(b): scripts/plot
         if (!args->quiet)
           ro.progress = [&r](const std::string& line) {
             std::cerr << "[" << r.case_name << "] render " << line << std::endl;

@@ -1,13 +1,12 @@
 #include "experiment/manifest.hpp"
 
-#include <openssl/evp.h>
+#include <openssl/crypto.h>
 
 #include <Eigen/Core>
-#include <array>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "experiment/cli_support.hpp"
@@ -29,28 +28,13 @@
 namespace armbench::experiment {
 
 std::string sha256_file(const std::filesystem::path& file) {
+  // The inputs are small text files (case YAML, URDF, actuators, learned state): read whole.
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + file.string() + " to hash it");
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("OpenSSL SHA-256 initialisation failed");
-  std::array<char, 65536> buf{};
-  while (in) {
-    in.read(buf.data(), buf.size());
-    const std::streamsize n = in.gcount();
-    if (n > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(n)) != 1)
-      throw std::runtime_error("OpenSSL SHA-256 update failed");
-  }
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("OpenSSL SHA-256 failed");
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < len; ++i) {
-    hex.push_back(kHex[md[i] >> 4]);
-    hex.push_back(kHex[md[i] & 0xF]);
-  }
-  return hex;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("error reading " + file.string() + " to hash it");
+  return sha256_bytes(bytes.str());
 }
 
 std::map<std::string, std::string> build_library_versions() {

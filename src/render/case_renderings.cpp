@@ -1,6 +1,5 @@
 #include "render/case_renderings.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -127,121 +126,6 @@ Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, co
   return image;
 }
 
-std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_dir, const RenderOptions& options,
-                                             const std::filesystem::path& out_dir) {
-  struct Entry {
-    std::string controller;
-    int cycle;
-    RunTimeseries run;
-  };
-  std::vector<Entry> entries;
-  for (const std::string& c : options.path_controllers) {
-    const auto cycles = recorded_cycles(case_dir, c);
-    if (cycles.empty()) continue;
-    RunTimeseries run = read_run_timeseries(timeseries_path(case_dir, c, std::nullopt));
-    if (!run.has_tool) throw RenderError(run.file.string() + ": no X/Y/Z tool columns, cannot draw the tool paths");
-    entries.push_back({c, cycles.back(), std::move(run)});
-  }
-  if (entries.empty())
-    throw RenderError("run directory " + case_dir.string() + " has no time series of any of the compared controllers");
-  const double m = options.deviation_magnification;
-  if (!(m > 0.0) || !std::isfinite(m))
-    throw RenderError("deviation magnification must be positive, got " + std::to_string(m));
-
-  // The plane of the desired path (least-squares normal) and the view square-on to it, from the
-  // side away from the robot's base.
-  const RunTimeseries& first = entries.front().run;
-  std::vector<Eigen::Vector3d> desired;
-  for (const auto& p : first.tool_ref) desired.push_back(mm_to_world(p));
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& p : desired) centre += p;
-  centre /= static_cast<double>(desired.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : desired) cov += (p - centre) * (p - centre).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  Eigen::Vector3d normal = eig.eigenvectors().col(0);
-  const Eigen::Vector3d base(0.3, 0.0, 0.3);  // the robot's waist at q1 = 0 (shared geometry)
-  if (normal.dot(centre - base) < 0) normal = -normal;
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - normal.dot(Eigen::Vector3d::UnitZ()) * normal;
-  if (up.norm() < 0.3) up = Eigen::Vector3d::UnitX() - normal.dot(Eigen::Vector3d::UnitX()) * normal;
-  up.normalize();
-  const Eigen::Vector3d right = up.cross(normal);  // screen right when looking along -normal
-  double half_extent = 0.0;
-  for (const auto& p : desired)
-    half_extent = std::max({half_extent, std::abs((p - centre).dot(up)), std::abs((p - centre).dot(right))});
-  half_extent = std::max(half_extent, 0.01);
-
-  Camera cam;
-  cam.fov_y_deg = 20.0;
-  const double view_half = half_extent * 1.75;  // room for the magnified deviation and the labels
-  const double distance = view_half / std::tan(cam.fov_y_deg * 3.14159265358979323846 / 360.0);
-  cam.target = centre;
-  cam.eye = centre + normal * distance;
-  cam.up = up;
-  cam.near_m = distance * 0.5;
-  cam.far_m = distance * 2.0;
-
-  Scene scene;
-  scene.floor.enabled = false;
-  // A 10 mm grid in the plane gives the scale of the magnified deviation.
-  const double grid = 0.010;
-  const int n = static_cast<int>(std::ceil(view_half * 1.4 / grid));
-  for (int i = -n; i <= n; ++i) {
-    const Eigen::Vector3d a = centre + right * (i * grid) - up * (n * grid),
-                          b = centre + right * (i * grid) + up * (n * grid);
-    const Eigen::Vector3d c = centre + up * (i * grid) - right * (n * grid),
-                          d = centre + up * (i * grid) + right * (n * grid);
-    const Eigen::Vector3f grey =
-        (i % 5 == 0) ? Eigen::Vector3f(0.78f, 0.78f, 0.80f) : Eigen::Vector3f(0.90f, 0.90f, 0.92f);
-    scene.lines.push_back({{a, b}, grey, 1.0f, false});
-    scene.lines.push_back({{c, d}, grey, 1.0f, false});
-  }
-  scene.lines.push_back({desired, kDesiredRgb, 2.0f, true});
-  const Eigen::Vector3f colours[] = {{0.85f, 0.10f, 0.10f},
-                                     {0.10f, 0.30f, 0.90f},
-                                     {0.10f, 0.60f, 0.20f},
-                                     {0.60f, 0.20f, 0.70f},
-                                     {0.50f, 0.40f, 0.10f}};
-  std::vector<std::string> legend;
-  for (std::size_t e = 0; e < entries.size(); ++e) {
-    const RunTimeseries& run = entries[e].run;
-    std::vector<Eigen::Vector3d> shown;
-    double max_dev_mm = 0.0;
-    for (std::size_t k = 0; k < run.size(); ++k) {
-      const Eigen::Vector3d r = mm_to_world(run.tool_ref[k]), a = mm_to_world(run.tool_meas[k]);
-      shown.push_back(r + m * (a - r));
-      max_dev_mm = std::max(max_dev_mm, units::mm_from_m((a - r).norm()));
-    }
-    scene.lines.push_back({std::move(shown), colours[e % 5], 2.0f, true});
-    std::string name = entries[e].controller;
-    std::transform(name.begin(), name.end(), name.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-    legend.push_back(name + " (CYCLE " + std::to_string(entries[e].cycle) + "): MAX DEVIATION " +
-                     format("%.4f", max_dev_mm) + " MM");
-  }
-
-  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, options.still_supersample);
-  Image image = renderer.render(scene, cam);
-  const int s = caption_scale(image);
-  const int line_h = 9 * s;
-  int y = 4 * s;
-  label(image, 4 * s, y, "DESIRED PATH (BLACK) AND ACTUAL TOOL PATHS", s, kCaptionRgb);
-  y += line_h;
-  label(image, 4 * s, y, "DEVIATION MAGNIFIED " + format("%g", m) + "X, GRID 10 MM", s, kCaptionRgb);
-  for (std::size_t e = 0; e < legend.size(); ++e) {
-    const Eigen::Vector3f c = colours[e % 5];
-    const Rgb rgb{static_cast<std::uint8_t>(c.x() * 255), static_cast<std::uint8_t>(c.y() * 255),
-                  static_cast<std::uint8_t>(c.z() * 255)};
-    const int ly = image.height - static_cast<int>(legend.size() - e) * line_h - 2 * s;
-    image.fill_rect(3 * s, ly - s, 15 * s, ly + 8 * s, {255, 255, 255});
-    image.fill_rect(4 * s, ly + 2 * s, 12 * s, ly + 5 * s, rgb);
-    label(image, 15 * s, ly, legend[e], s, rgb);
-  }
-  const std::filesystem::path file = out_dir / "square_paths.png";
-  write_png(image, file);
-  return file;
-}
-
 CaseRenderingReport write_case_renderings(const model::RobotModel& model, const std::filesystem::path& case_dir,
                                           const RenderOptions& options) {
   CaseRenderingReport report;
@@ -321,16 +205,6 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
   } else {
     report.video_status = "no frames requested";
   }
-
-  const bool tool_figure =
-      options.tool_path_figure == RenderOptions::Toggle::On ||
-      (options.tool_path_figure == RenderOptions::Toggle::Auto && case_name == "case3" && run.has_tool);
-  // In Auto mode the comparison figure needs at least one of the compared controllers' runs.
-  bool have_compared = false;
-  for (const std::string& c : options.path_controllers)
-    have_compared = have_compared || !recorded_cycles(case_dir, c).empty();
-  const bool wanted = options.tool_path_figure == RenderOptions::Toggle::On || have_compared;
-  if (tool_figure && wanted) report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
   return report;
 }
 

@@ -9,11 +9,8 @@
 //                                   (orange) tool paths, a caption naming case, controller, cycle
 //   frames/frame_%05d.png           the motion at options.frame_rate frames per simulated second
 //   motion.mp4                      from the frames when ffmpeg is on PATH (H.264, yuv420p)
-//   square_paths.png                for Cartesian runs of a case directory named "case3" (or
-//                                   options.tool_path_figure = On): desired square and the actual
-//                                   tool paths of SOFC and SFRBFNC, deviation from the desired
-//                                   path magnified options.deviation_magnification times (printed
-//                                   on the image, like the paper's Fig. 10(b))
+//   (Fig. 10(b), the tool paths on the Case 3 square, is a plot of scripts/plot: a figure to be read
+//   as a plot has axes, ticks and a legend, not text burnt into a rendering.)
 // Errors : every failure is a RenderError (distinct type, so a caller can report it and keep
 //          the rest of a reproduction); PNGs are written atomically (tmp + rename).
 #include <filesystem>
@@ -45,9 +42,6 @@ struct RenderOptions {
   bool video = true;              ///< only when frames are written and ffmpeg is on PATH
   double frame_rate = 25.0;       ///< frames per simulated second
   std::size_t max_frames = 1500;  ///< the frame rate is lowered for longer runs
-  enum class Toggle { Auto, On, Off } tool_path_figure = Toggle::Auto;
-  std::vector<std::string> path_controllers = {"sofc", "sfrbfnc"};  ///< compared in square_paths.png
-  double deviation_magnification = 50.0;  ///< actual = desired + factor * (measured - desired)
   Camera camera = default_robot_camera();
   SurfaceFactory surface_factory = osmesa_surface_factory();
   std::filesystem::path out_dir;  ///< empty: the case directory
@@ -73,9 +67,5 @@ std::vector<std::size_t> frame_sample_indices(const std::vector<double>& t, doub
 /// The robot at sample k of a run with both tool paths (up to k for the actual one), captioned.
 Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, const RunTimeseries& run, std::size_t k,
                         const RenderOptions& options, const std::string& caption);
-
-/// square_paths.png for the runs found in case_dir; returns the file written.
-std::filesystem::path write_tool_path_figure(const std::filesystem::path& case_dir, const RenderOptions& options,
-                                             const std::filesystem::path& out_dir);
 
 }  // namespace armbench::render

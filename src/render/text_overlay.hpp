@@ -1,6 +1,7 @@
 #pragma once
-// Burns short labels (legend, magnification factor, case name) into an Image with a built-in
-// 5x7 pixel font, so pictures explain themselves without a font library.
+// Burns the stills' and frames' short caption (case, controller, cycle, time) into an Image with a
+// built-in 5x7 pixel font, so pictures explain themselves without a font library. Figures to be
+// read as plots are drawn by scripts/plot (matplotlib), never with this font.
 //
 // Inputs : text (upper- and lower-case letters render as capitals; digits; space . , - + : = ( ) / % _ ' #),
 //          top-left pixel position, integer scale, colour.

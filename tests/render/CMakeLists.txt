@@ -28,7 +28,7 @@ if(TARGET armbench)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   # Stills, frames, the MP4 (when ffmpeg is installed) and the Case 3 square figure.
   add_test(NAME render.cli_case3_writes_pictures
-           COMMAND sh -c "rm -rf '${out}' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --out '${out}' --model '${urdf}' --size 320x240 && for f in still_start.png still_end.png square_paths.png frames/frame_00000.png frames/frame_00025.png; do test -s '${out}'/$f || { echo missing $f; exit 1; }; done && { ! command -v ffmpeg >/dev/null || test -s '${out}/motion.mp4'; }")
+           COMMAND sh -c "rm -rf '${out}' && '$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --out '${out}' --model '${urdf}' --size 320x240 && for f in still_start.png still_end.png frames/frame_00000.png frames/frame_00025.png; do test -s '${out}'/$f || { echo missing $f; exit 1; }; done && { ! command -v ffmpeg >/dev/null || test -s '${out}/motion.mp4'; } && test ! -e '${out}/square_paths.png'")
   set_tests_properties(render.cli_case3_writes_pictures PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
   # Chosen samples only.
   add_test(NAME render.cli_chosen_samples
