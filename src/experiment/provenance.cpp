@@ -42,6 +42,7 @@ CommandOutput run(const std::string& cmd) {
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  s.erase(0, s.find_first_not_of(' '));
   return s;
 }
 
