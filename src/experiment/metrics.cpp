@@ -103,7 +103,8 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& file) {
     ++lineno;
     if (line.empty()) continue;
     const std::vector<std::string> c = split_csv(line);
-    if (c.size() != 10) throw ConfigError(file.string(), lineno, "", line, "expected 10 columns");
+    if (c.size() != kMetricsColumns)
+      throw ConfigError(file.string(), lineno, "", line, "expected " + std::to_string(kMetricsColumns) + " columns");
     if (c[3] != "true" && c[3] != "false")
       throw ConfigError(file.string(), lineno, "reported", c[3], "expected true or false");
     try {

@@ -1,6 +1,6 @@
 #pragma once
 // Tracking metrics of one cycle, in the metrics.csv schema shared by the simulator runner and the
-// hardware target (csv_columns::kMetricsHeader):
+// hardware target (kMetricsHeader, results_format.hpp):
 //   case,controller,cycle,reported,channel,error_unit,max_abs_error,rms_error,control_tv_V,control_max_abs_V
 //
 // Inputs : a CycleRecord (controller units, volts).
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "common/csv_columns.hpp"
 #include "experiment/cycle_record.hpp"
+#include "experiment/results_format.hpp"  // kMetricsHeader
 
 namespace armbench::experiment {
 
@@ -30,8 +30,6 @@ struct MetricsRow {
   std::optional<double> control_tv, control_max_abs;
   bool reported = false;  ///< the cycle the paper's comparison uses (written after `cycle`)
 };
-
-inline constexpr const char* kMetricsHeader = csv_columns::kMetricsHeader;
 
 std::vector<MetricsRow> compute_metrics(const std::string& case_name, const CycleRecord& record);
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <set>
 
-#include "common/csv_columns.hpp"
+#include "experiment/results_format.hpp"
 
 namespace armbench::experiment {
 
@@ -237,7 +237,7 @@ std::string claims_csv(const std::vector<ClaimResult>& claims) {
   // Missing numbers are empty cells (NaN to pandas); holds is empty when the claim was not evaluated.
   auto value = [](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
   auto cycle = [](const std::optional<int>& c) { return c ? std::to_string(*c) : std::string(); };
-  std::string s = std::string(csv_columns::kClaimsHeader) + "\n";
+  std::string s = std::string(kClaimsHeader) + "\n";
   for (const ClaimResult& c : claims) {
     s += c.id + "," + c.case_name + "," + c.channel + "," + c.metric + ",\"" + c.statement + "\"," + c.unit + "," +
          value(c.sofc) + "," + value(c.sfrbfnc) + "," + cycle(c.sofc_cycle) + "," + cycle(c.sfrbfnc_cycle) + "," +

@@ -10,7 +10,7 @@
 //                          best RMS of the whole run, on every channel J1..J5 simultaneously"
 //                          (Case 1 long run; also given for J3 alone, the joint of the paper's Fig. 6)
 //   evaluate_claims()      each of the paper's claims as pass/fail with its numbers
-//   claims_csv()           csv_columns::kClaimsHeader: numbers as numeric columns, holds as true/false
+//   claims_csv()           kClaimsHeader (results_format.hpp): numbers as numeric columns, holds as true/false
 #include <map>
 #include <optional>
 #include <string>

@@ -4,7 +4,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "common/csv_columns.hpp"
 
 namespace armbench::experiment {
 
@@ -16,27 +15,6 @@ void append_fixed(std::string& line, double v) {
   line.append(buf, res.ptr);
 }
 }  // namespace
-
-std::string timeseries_header(bool cartesian) {
-  std::string h(csv_columns::kTime);
-  auto add = [&h](const std::string& name) {
-    h.push_back(',');
-    h.append(name);
-  };
-  for (std::size_t j = 0; j < kNumJoints; ++j) {
-    for (const char* q : {"ref", "meas", "err"}) add(csv_columns::joint_position(j, q));
-    for (const char* q : {"u", "u_fuzzy", "u_net"}) add(csv_columns::joint_voltage(j, q));
-  }
-  if (cartesian) {
-    for (const char* a : {"X", "Y", "Z"})
-      for (const char* q : {"ref", "meas", "err"}) add(csv_columns::tool_position(a, q));
-  }
-  return h;
-}
-
-std::string timeseries_file_name(const std::string& controller, int cycle) {
-  return "timeseries_" + controller + "_c" + std::to_string(cycle) + ".csv";
-}
 
 void write_timeseries_csv(const std::filesystem::path& file, const CycleRecord& r) {
   std::string text = timeseries_header(r.cartesian) + "\n";

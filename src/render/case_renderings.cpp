@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/units.hpp"
+#include "render/figure_style.hpp"
 #include "render/png_writer.hpp"
 #include "render/render_error.hpp"
 #include "render/text_overlay.hpp"
@@ -13,14 +13,6 @@
 
 namespace armbench::render {
 namespace {
-
-const Eigen::Vector3f kDesiredRgb{0.05f, 0.05f, 0.05f};
-const Eigen::Vector3f kActualRgb{0.95f, 0.45f, 0.0f};
-constexpr Rgb kCaptionRgb{20, 20, 20};
-
-Eigen::Vector3d mm_to_world(const std::array<double, 3>& p) {
-  return {units::m_from_mm(p[0]), units::m_from_mm(p[1]), units::m_from_mm(p[2])};
-}
 
 /// Desired and actual tool paths of a run in world metres: from the X/Y/Z columns when the run
 /// has them, otherwise from the URDF kinematics of the reference / measured joints.
@@ -44,33 +36,6 @@ ToolPaths tool_paths(const RobotDrawing& robot, const RunTimeseries& run) {
   return paths;
 }
 
-int caption_scale(const Image& image) { return std::max(1, image.height / 240); }
-
-/// Text on a white box, so it stays legible over lines and the robot.
-void label(Image& image, int x, int y, const std::string& text, int s, Rgb colour) {
-  image.fill_rect(x - s, y - s, x + text_width(text, s), y + 8 * s, {255, 255, 255});
-  draw_text(image, x, y, text, s, colour);
-}
-
-void caption(Image& image, const std::string& text) {
-  const int s = caption_scale(image);
-  label(image, 4 * s, 4 * s, text, s, kCaptionRgb);
-}
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-void say(const RenderOptions& options, const std::string& line) {
-  if (options.progress) options.progress(line);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void ensure_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -85,6 +50,109 @@ void clear_frames(const std::filesystem::path& dir) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") std::filesystem::remove(entry.path(), ec);
   }
+}
+
+// options.controller, or (empty) the first of sfrbfnc, sofc, hfnc, flc, pid the directory holds.
+std::string shown_controller(const std::filesystem::path& case_dir, const RenderOptions& options) {
+  if (!options.controller.empty()) return options.controller;
+  for (const char* candidate : {"sfrbfnc", "sofc", "hfnc", "flc", "pid"})
+    if (!recorded_cycles(case_dir, candidate).empty()) return candidate;
+  return "sfrbfnc";
+}
+
+// The case directory's own name ("case3"), also for a path that ends in a separator.
+std::string case_name_of(const std::filesystem::path& case_dir) {
+  const std::filesystem::path dir = std::filesystem::absolute(case_dir).lexically_normal();
+  return dir.filename().string().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+}
+
+// The caption's "<case>  <controller>  CYCLE <n>", the cycle read from the CSV's name.
+std::string run_label(const std::string& case_name, const std::string& controller, const std::filesystem::path& csv) {
+  std::string cycle_text = csv.stem().string();
+  cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
+  return case_name + "  " + controller + "  CYCLE " + cycle_text;
+}
+
+std::string sample_caption(const std::string& label, const RunTimeseries& run, std::size_t k) {
+  return label + "  T = " + format_number("%.3f", run.t[k]) + " S";
+}
+
+void say(const RenderOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What the stills and frames are drawn from.
+struct ShownRun {
+  const RobotDrawing& robot;
+  const RunTimeseries& run;
+  std::string label;
+};
+
+void write_stills(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
+                  CaseRenderingReport& report) {
+  const auto start = std::chrono::steady_clock::now();
+  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, options.still_supersample);
+  report.renderer = renderer.renderer_name();
+  const std::pair<std::size_t, const char*> stills[] = {{0, "still_start.png"},
+                                                        {shown.run.size() - 1, "still_end.png"}};
+  for (const auto& [k, name] : stills) {
+    const Image image =
+        render_run_sample(renderer, shown.robot, shown.run, k, options, sample_caption(shown.label, shown.run, k));
+    write_png(image, out_dir / name);
+    report.files.push_back(out_dir / name);
+  }
+  say(options, "stills: 2 PNG, " + format_number("%.1f", seconds_since(start)) + " s");
+}
+
+// motion.mp4 from the frames, when asked for and ffmpeg is on PATH; the playback rate makes the
+// video real time for the frames actually chosen.
+void encode_video(const RunTimeseries& run, std::size_t frames, const RenderOptions& options,
+                  const std::filesystem::path& out_dir, CaseRenderingReport& report) {
+  if (!options.video) {
+    report.video_status = "disabled";
+    return;
+  }
+  if (!ffmpeg_on_path()) {
+    report.video_status = "ffmpeg not on PATH, no video";
+    return;
+  }
+  const double duration = run.t.back() - run.t.front();
+  const double rate = duration > 0.0 ? static_cast<double>(frames - 1) / duration : options.frame_rate;
+  const auto start = std::chrono::steady_clock::now();
+  encode_mp4(out_dir / "frames", rate, out_dir / "motion.mp4");
+  report.files.push_back(out_dir / "motion.mp4");
+  report.video_status = "written";
+  say(options, "video: motion.mp4 from " + std::to_string(frames) + " frames at " + format_number("%.1f", rate) +
+                   " frames/s, encoded in " + format_number("%.1f", seconds_since(start)) + " s");
+}
+
+void write_frames(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
+                  CaseRenderingReport& report) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::filesystem::path frames_dir = out_dir / "frames";
+  ensure_dir(frames_dir);
+  clear_frames(frames_dir);
+  GlSceneRenderer renderer(options.surface_factory, options.width, options.height, 1);
+  report.renderer = renderer.renderer_name();
+  const std::vector<std::size_t> samples = frame_sample_indices(shown.run.t, options.frame_rate, options.max_frames);
+  char name[32];
+  for (std::size_t f = 0; f < samples.size(); ++f) {
+    const std::size_t k = samples[f];
+    const Image image =
+        render_run_sample(renderer, shown.robot, shown.run, k, options, sample_caption(shown.label, shown.run, k));
+    std::snprintf(name, sizeof name, "frame_%05zu.png", f);
+    write_png(image, frames_dir / name, /*fast=*/true);
+    if ((f + 1) % std::max<std::size_t>(1, (samples.size() + 3) / 4) == 0 || f + 1 == samples.size())
+      say(options, "frames: " + std::to_string(f + 1) + "/" + std::to_string(samples.size()) + " PNG (" +
+                       std::to_string((f + 1) * 100 / samples.size()) + " %), " +
+                       format_number("%.1f", seconds_since(start)) + " s");
+  }
+  report.frame_count = samples.size();
+  encode_video(shown.run, samples.size(), options, out_dir, report);
 }
 
 }  // namespace
@@ -122,7 +190,7 @@ Image render_run_sample(GlSceneRenderer& renderer, const RobotDrawing& robot, co
   scene.lines.push_back(std::move(desired));
   scene.lines.push_back(std::move(actual));
   Image image = renderer.render(scene, options.camera);
-  caption(image, caption_text);
+  draw_caption(image, caption_text, kCaptionRgb);
   return image;
 }
 
@@ -130,78 +198,17 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
                                           const RenderOptions& options) {
   CaseRenderingReport report;
   const std::filesystem::path out_dir = options.out_dir.empty() ? case_dir : options.out_dir;
-  std::string controller = options.controller;
-  if (controller.empty()) {
-    controller = "sfrbfnc";
-    for (const char* candidate : {"sfrbfnc", "sofc", "hfnc", "flc", "pid"}) {
-      if (!recorded_cycles(case_dir, candidate).empty()) {
-        controller = candidate;
-        break;
-      }
-    }
-  }
+  const std::string controller = shown_controller(case_dir, options);
   const std::filesystem::path csv = timeseries_path(case_dir, controller, options.cycle);
   const RunTimeseries run = read_run_timeseries(csv);
   ensure_dir(out_dir);
   const RobotDrawing robot(model);
-  const std::string case_name =
-      std::filesystem::absolute(case_dir).lexically_normal().filename().string().empty()
-          ? std::filesystem::absolute(case_dir).lexically_normal().parent_path().filename().string()
-          : std::filesystem::absolute(case_dir).lexically_normal().filename().string();
-  std::string cycle_text = csv.stem().string();
-  cycle_text = cycle_text.substr(cycle_text.rfind("_c") + 2);
-  const std::string label = case_name + "  " + controller + "  CYCLE " + cycle_text;
+  const std::string case_name = case_name_of(case_dir);
+  const ShownRun shown{robot, run, run_label(case_name, controller, csv)};
 
-  auto phase = std::chrono::steady_clock::now();
-  if (options.stills) {
-    GlSceneRenderer still_renderer(options.surface_factory, options.width, options.height, options.still_supersample);
-    report.renderer = still_renderer.renderer_name();
-    const std::pair<std::size_t, const char*> stills[] = {{0, "still_start.png"}, {run.size() - 1, "still_end.png"}};
-    for (const auto& [k, name] : stills) {
-      const Image image =
-          render_run_sample(still_renderer, robot, run, k, options, label + "  T = " + format("%.3f", run.t[k]) + " S");
-      write_png(image, out_dir / name);
-      report.files.push_back(out_dir / name);
-    }
-    say(options, "stills: 2 PNG, " + format("%.1f", seconds_since(phase)) + " s");
-  }
-
-  phase = std::chrono::steady_clock::now();
+  if (options.stills) write_stills(shown, options, out_dir, report);
   if (options.frames) {
-    const std::filesystem::path frames_dir = out_dir / "frames";
-    ensure_dir(frames_dir);
-    clear_frames(frames_dir);
-    GlSceneRenderer frame_renderer(options.surface_factory, options.width, options.height, 1);
-    report.renderer = frame_renderer.renderer_name();
-    const std::vector<std::size_t> samples = frame_sample_indices(run.t, options.frame_rate, options.max_frames);
-    char name[32];
-    for (std::size_t f = 0; f < samples.size(); ++f) {
-      const std::size_t k = samples[f];
-      const Image image =
-          render_run_sample(frame_renderer, robot, run, k, options, label + "  T = " + format("%.3f", run.t[k]) + " S");
-      std::snprintf(name, sizeof name, "frame_%05zu.png", f);
-      write_png(image, frames_dir / name, /*fast=*/true);
-      if ((f + 1) % std::max<std::size_t>(1, (samples.size() + 3) / 4) == 0 || f + 1 == samples.size())
-        say(options, "frames: " + std::to_string(f + 1) + "/" + std::to_string(samples.size()) + " PNG (" +
-                         std::to_string((f + 1) * 100 / samples.size()) + " %), " +
-                         format("%.1f", seconds_since(phase)) + " s");
-    }
-    report.frame_count = samples.size();
-    if (!options.video) {
-      report.video_status = "disabled";
-    } else if (!ffmpeg_on_path()) {
-      report.video_status = "ffmpeg not on PATH, no video";
-    } else {
-      // The playback rate that makes the video real time for the frames actually chosen.
-      const double duration = run.t.back() - run.t.front();
-      const double rate = duration > 0.0 ? static_cast<double>(samples.size() - 1) / duration : options.frame_rate;
-      const auto encode_start = std::chrono::steady_clock::now();
-      encode_mp4(frames_dir, rate, out_dir / "motion.mp4");
-      report.files.push_back(out_dir / "motion.mp4");
-      report.video_status = "written";
-      say(options, "video: motion.mp4 from " + std::to_string(samples.size()) + " frames at " + format("%.1f", rate) +
-                       " frames/s, encoded in " + format("%.1f", seconds_since(encode_start)) + " s");
-    }
+    write_frames(shown, options, out_dir, report);
   } else {
     report.video_status = "no frames requested";
   }

@@ -1,6 +1,6 @@
 #pragma once
 // Reads a recorded run (results/<case>/timeseries_<controller>_c<cycle>.csv, the shared-design
-// columns of common/csv_columns.hpp) back for drawing: time, reference and measured joint positions, tool paths.
+// columns of experiment/results_format.hpp) back for drawing: time, reference and measured joint positions, tool paths.
 //
 // Inputs : the CSV path, or a case directory + controller (+ cycle, default: the last one).
 // Outputs: RunTimeseries in controller units (mm for J1, deg for J2..J6; tool point in mm), as
