@@ -28,6 +28,76 @@ struct ReproduceArgs {
   int jobs = 2;
 };
 
+// Wall and simulated time per case (with units) and each claim's verdict, on stdout.
+void print_summary(const experiment::ReproduceResult& r, int jobs) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
+                r.cases.size(), r.simulated_time_s, r.wall_time_s,
+                r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, jobs);
+  std::cout << line;
+  for (const auto& c : r.cases) {
+    std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
+                  c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
+                  c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
+    std::cout << line;
+  }
+  for (const auto& c : r.report.claims) {
+    std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
+              << " (" << c.numbers << ")\n";
+  }
+}
+
+// Stills, frames and video of every case; a failed rendering keeps every number but is not a
+// success (kExitRenderFailed).
+int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& args) {
+  int render_status = 0;
+#ifdef ARMBENCH_HAVE_RENDER
+  for (const auto& c : r.cases) {
+    try {
+      const auto model = model::load_urdf(
+          experiment::load_case(std::filesystem::path(args.experiments) / (c.case_name + ".yaml")).urdf.string());
+      render::RenderOptions ro;
+      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+      if (!args.quiet)
+        ro.progress = [&c](const std::string& line) {
+          std::cerr << "[" << c.case_name << "] render " << line << std::endl;
+        };
+      render::write_case_renderings(model, c.dir, ro);
+    } catch (const std::exception& e) {
+      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+      render_status = armbench::app::kExitRenderFailed;
+    }
+  }
+#else
+  (void)r;
+  (void)args;
+#endif
+  return render_status;
+}
+
+// --write-thresholds and --check-thresholds; kExitThresholdExceeded when a bound is exceeded.
+int write_and_check_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs& args,
+                               const std::optional<experiment::Thresholds>& thresholds) {
+  if (!args.write_thresholds.empty()) {
+    std::vector<experiment::CaseMetrics> cm;
+    for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
+    experiment::write_file_atomically(args.write_thresholds,
+                                      experiment::make_thresholds_yaml(cm, args.margin, args.floor));
+    std::cout << "wrote " << args.write_thresholds << "\n";
+  }
+  if (thresholds) {
+    int failed = 0;
+    for (const auto& c : r.cases)
+      failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
+    if (failed > 0) {
+      std::cout << "regression: " << failed << " bound(s) exceeded\n";
+      return armbench::app::kExitThresholdExceeded;
+    }
+  }
+  return 0;
+}
+
 std::function<int()> setup_reproduce(CLI::App& root) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = root.add_subcommand(
@@ -55,59 +125,10 @@ std::function<int()> setup_reproduce(CLI::App& root) {
     o.jobs = a->jobs;
     o.argv = armbench::app::invocation_argv();
     const experiment::ReproduceResult r = experiment::run_reproduction(o);
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
-                  r.cases.size(), r.simulated_time_s, r.wall_time_s,
-                  r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, a->jobs);
-    std::cout << line;
-    for (const auto& c : r.cases) {
-      std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
-                    c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
-                    c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
-      std::cout << line;
-    }
-    for (const auto& c : r.report.claims) {
-      std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
-                << " (" << c.numbers << ")\n";
-    }
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!a->no_render) {
-      for (const auto& c : r.cases) {
-        try {
-          const auto model = model::load_urdf(
-              experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
-          render::RenderOptions ro;
-          ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-          if (!a->quiet)
-            ro.progress = [&c](const std::string& line) {
-              std::cerr << "[" << c.case_name << "] render " << line << std::endl;
-            };
-          render::write_case_renderings(model, c.dir, ro);
-        } catch (const std::exception& e) {
-          std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-          render_status = armbench::app::kExitRenderFailed;
-        }
-      }
-    }
-#endif
-    if (!a->write_thresholds.empty()) {
-      std::vector<experiment::CaseMetrics> cm;
-      for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
-      experiment::write_file_atomically(a->write_thresholds, experiment::make_thresholds_yaml(cm, a->margin, a->floor));
-      std::cout << "wrote " << a->write_thresholds << "\n";
-    }
-    if (thresholds) {
-      int failed = 0;
-      for (const auto& c : r.cases)
-        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
-      if (failed > 0) {
-        std::cout << "regression: " << failed << " bound(s) exceeded\n";
-        return armbench::app::kExitThresholdExceeded;
-      }
-    }
-    return render_status;
+    print_summary(r, a->jobs);
+    const int render_status = a->no_render ? 0 : render_cases(r, *a);
+    const int threshold_status = write_and_check_thresholds(r, *a, thresholds);
+    return threshold_status != 0 ? threshold_status : render_status;
   };
 }
 
