@@ -1,9 +1,9 @@
 // `armbench reproduce --out results`: the paper's Cases 1-3 in order (src/experiment).
 #include <iostream>
 
+#include "app/case_pictures.hpp"
 #include "app/command_registry.hpp"
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <cstdio>
 #include <memory>
 
@@ -13,9 +13,6 @@
 #include "experiment/staging_dir.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
-#ifdef ARMBENCH_HAVE_RENDER
-#include "render/case_renderings.hpp"
-#endif
 
 namespace {
 
@@ -28,7 +25,7 @@ struct ReproduceArgs {
   int jobs = 2;
 };
 
-// Wall and simulated time per case (with units) and each claim's verdict, on stdout.
+// The summary on stdout: simulated and wall time per case, then each claim's verdict.
 void print_summary(const experiment::ReproduceResult& r, int jobs) {
   char line[256];
   std::snprintf(line, sizeof line,
@@ -48,54 +45,48 @@ void print_summary(const experiment::ReproduceResult& r, int jobs) {
   }
 }
 
-// Stills, frames and video of every case; a failed rendering keeps every number but is not a
-// success (kExitRenderFailed).
-int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& args) {
-  int render_status = 0;
-#ifdef ARMBENCH_HAVE_RENDER
+// Every case's pictures; a failed rendering keeps every number but is not a success.
+int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  int status = 0;
   for (const auto& c : r.cases) {
-    try {
-      const auto model = model::load_urdf(
-          experiment::load_case(std::filesystem::path(args.experiments) / (c.case_name + ".yaml")).urdf.string());
-      render::RenderOptions ro;
-      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-      if (!args.quiet)
-        ro.progress = [&c](const std::string& line) {
-          std::cerr << "[" << c.case_name << "] render " << line << std::endl;
-        };
-      render::write_case_renderings(model, c.dir, ro);
-    } catch (const std::exception& e) {
-      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-      render_status = armbench::app::kExitRenderFailed;
-    }
+    const int rc = armbench::app::render_case_pictures(std::filesystem::path(a.experiments) / (c.case_name + ".yaml"),
+                                                       c.dir, c.case_name, !a.quiet);
+    if (rc != 0) status = rc;
   }
-#else
-  (void)r;
-  (void)args;
-#endif
-  return render_status;
+  return status;
 }
 
-// --write-thresholds and --check-thresholds; kExitThresholdExceeded when a bound is exceeded.
-int write_and_check_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs& args,
-                               const std::optional<experiment::Thresholds>& thresholds) {
-  if (!args.write_thresholds.empty()) {
-    std::vector<experiment::CaseMetrics> cm;
-    for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
-    experiment::write_file_atomically(args.write_thresholds,
-                                      experiment::make_thresholds_yaml(cm, args.margin, args.floor));
-    std::cout << "wrote " << args.write_thresholds << "\n";
-  }
-  if (thresholds) {
-    int failed = 0;
-    for (const auto& c : r.cases)
-      failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
-    if (failed > 0) {
-      std::cout << "regression: " << failed << " bound(s) exceeded\n";
-      return armbench::app::kExitThresholdExceeded;
-    }
-  }
-  return 0;
+void write_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  std::vector<experiment::CaseMetrics> cm;
+  for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
+  experiment::write_file_atomically(a.write_thresholds, experiment::make_thresholds_yaml(cm, a.margin, a.floor));
+  std::cout << "wrote " << a.write_thresholds << "\n";
+}
+
+// The bounds table on stdout; the number of bounds exceeded.
+int check_thresholds(const experiment::Thresholds& thresholds, const experiment::ReproduceResult& r) {
+  int failed = 0;
+  for (const auto& c : r.cases)
+    failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, std::cout);
+  if (failed > 0) std::cout << "regression: " << failed << " bound(s) exceeded\n";
+  return failed;
+}
+
+int run_reproduce(const ReproduceArgs& a) {
+  std::optional<experiment::Thresholds> thresholds;
+  if (!a.check_thresholds.empty()) thresholds = experiment::load_thresholds(a.check_thresholds);
+  experiment::ReproduceOptions o;
+  o.experiments_dir = a.experiments;
+  o.out = a.out;
+  o.quiet = a.quiet;
+  o.jobs = a.jobs;
+  o.argv = armbench::app::invocation_argv();
+  const experiment::ReproduceResult r = experiment::run_reproduction(o);
+  print_summary(r, a.jobs);
+  const int render_status = a.no_render ? 0 : render_cases(r, a);
+  if (!a.write_thresholds.empty()) write_thresholds(r, a);
+  if (thresholds && check_thresholds(*thresholds, r) > 0) return armbench::app::kExitThresholdExceeded;
+  return render_status;
 }
 
 std::function<int()> setup_reproduce(CLI::App& root) {
@@ -115,24 +106,11 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   cmd->add_option("--margin", a->margin, "margin for --write-thresholds (default 1.5)")->check(CLI::PositiveNumber);
   cmd->add_option("--floor", a->floor, "smallest bound for --write-thresholds, mm or deg (default 0.001)")
       ->check(CLI::NonNegativeNumber);
-  return [a]() -> int {
-    std::optional<experiment::Thresholds> thresholds;
-    if (!a->check_thresholds.empty()) thresholds = experiment::load_thresholds(a->check_thresholds);
-    experiment::ReproduceOptions o;
-    o.experiments_dir = a->experiments;
-    o.out = a->out;
-    o.quiet = a->quiet;
-    o.jobs = a->jobs;
-    o.argv = armbench::app::invocation_argv();
-    const experiment::ReproduceResult r = experiment::run_reproduction(o);
-    print_summary(r, a->jobs);
-    const int render_status = a->no_render ? 0 : render_cases(r, *a);
-    const int threshold_status = write_and_check_thresholds(r, *a, thresholds);
-    return threshold_status != 0 ? threshold_status : render_status;
-  };
+  return [a]() -> int { return run_reproduce(*a); };
 }
 
-const bool registered = armbench::app::register_command("reproduce", setup_reproduce);
-
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_reproduce_command(CLI::App& root) { return setup_reproduce(root); }
+}  // namespace armbench::app

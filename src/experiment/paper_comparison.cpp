@@ -12,6 +12,8 @@ namespace armbench::experiment {
 
 namespace {
 
+const std::vector<std::string> kLearningChannels = {"J1", "J2", "J3", "J4", "J5"};
+
 std::string num(double v, const char* fmt = "%.6f") {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
@@ -109,7 +111,7 @@ std::vector<ComparisonRow> compare_with_paper(const std::vector<CaseRun>& runs) 
       ComparisonRow r{
           "case1",      "J1-J5",     "cycles", controller, "cycles_to_reasonable", static_cast<double>(paper_cycles),
           std::nullopt, std::nullopt};
-      if (auto c = cycles_to_reasonable(c1->rows, controller, {"J1", "J2", "J3", "J4", "J5"})) {
+      if (auto c = cycles_to_reasonable(c1->rows, controller, kLearningChannels)) {
         r.ours = *c;
         r.ratio = *c / r.paper;
       }
@@ -213,6 +215,52 @@ void control_tv_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult
   }
 }
 
+std::string comparison_table_markdown(const std::vector<ComparisonRow>& rows) {
+  std::string s = "### Paper vs this reproduction\n\n";
+  s += "Paper numbers: the paper's text and Table 3 (Case 1 after 5 SOFC / 2 SFRBFNC cycles; Cases 2-3 one "
+       "cycle from Case 1's learned state). Ours: the same cycle of our run. Ratio = ours / paper.\n\n";
+  s += "| case | channel | controller | metric | paper | ours | ratio |\n|---|---|---|---|---|---|---|\n";
+  for (const ComparisonRow& r : rows) {
+    const char* fmt = r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f";
+    s += "| " + r.case_name + " | " + r.channel + " (" + r.unit + ") | " + r.controller + " | " + r.metric + " | " +
+         num(r.paper, fmt) + " | " + (r.ours ? num(*r.ours, fmt) : "-") + " | " +
+         (r.ratio ? num(*r.ratio, "%.2f") : "-") + " |\n";
+  }
+  return s;
+}
+
+// One row per controller of Case 1: cycles run, cycles to reasonable performance, J3's RMS history.
+std::string learning_cycles_markdown(const CaseRun& c1) {
+  std::string s = "\n### Learning cycles (Case 1)\n\n";
+  s += "\"Cycles to reasonable performance\" = the first cycle whose RMS error is within 10 % of the best RMS "
+       "of the whole run, on every channel J1..J5 at once (and on J3 alone, the joint of the paper's Fig. 6).\n\n";
+  s += "| controller | cycles run | cycles to reasonable (J1..J5) | (J3 only) | J3 RMS per cycle (deg) |\n"
+       "|---|---|---|---|---|\n";
+  std::set<std::string> seen;
+  for (const MetricsRow& r : c1.rows) {
+    if (!seen.insert(r.controller).second) continue;
+    const int n = max_cycle(c1.rows, r.controller);
+    const auto all = cycles_to_reasonable(c1.rows, r.controller, kLearningChannels);
+    const auto j3 = cycles_to_reasonable(c1.rows, r.controller, {"J3"});
+    std::string hist;
+    for (int c = 1; c <= n; ++c)
+      if (const MetricsRow* m = find_metric(c1.rows, r.controller, c, "J3"))
+        hist += (hist.empty() ? "" : ", ") + num(m->rms_error, "%.4f");
+    s += "| " + r.controller + " | " + std::to_string(n) + " | " + (all ? std::to_string(*all) : "-") + " | " +
+         (j3 ? std::to_string(*j3) : "-") + " | " + hist + " |\n";
+  }
+  return s;
+}
+
+std::string claims_markdown(const std::vector<ClaimResult>& claims) {
+  std::string s = "\n### The paper's claims in this model\n\n| claim | result | numbers |\n|---|---|---|\n";
+  for (const ClaimResult& c : claims) {
+    s += "| " + c.statement + " | " + (c.evaluated ? (c.holds ? "holds" : "**does not hold**") : "not evaluated") +
+         " | " + c.numbers + " |\n";
+  }
+  return s;
+}
+
 }  // namespace
 
 std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
@@ -224,7 +272,7 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs) {
 }
 
 std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
-  std::string s = "case,channel,unit,controller,metric,paper,ours,ratio\n";
+  std::string s = std::string(kPaperComparisonHeader) + "\n";
   for (const ComparisonRow& r : rows) {
     s += r.case_name + "," + r.channel + "," + r.unit + "," + r.controller + "," + r.metric + "," +
          num(r.paper, "%.4f") + "," + (r.ours ? num(*r.ours) : "") + "," + (r.ratio ? num(*r.ratio, "%.3f") : "") +
@@ -248,43 +296,9 @@ std::string claims_csv(const std::vector<ClaimResult>& claims) {
 
 std::string comparison_markdown(const std::vector<CaseRun>& runs, const std::vector<ComparisonRow>& rows,
                                 const std::vector<ClaimResult>& claims) {
-  std::string s;
-  s += "### Paper vs this reproduction\n\n";
-  s += "Paper numbers: the paper's text and Table 3 (Case 1 after 5 SOFC / 2 SFRBFNC cycles; Cases 2-3 one "
-       "cycle from Case 1's learned state). Ours: the same cycle of our run. Ratio = ours / paper.\n\n";
-  s += "| case | channel | controller | metric | paper | ours | ratio |\n|---|---|---|---|---|---|---|\n";
-  for (const ComparisonRow& r : rows) {
-    s += "| " + r.case_name + " | " + r.channel + " (" + r.unit + ") | " + r.controller + " | " + r.metric + " | " +
-         num(r.paper, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") + " | " +
-         (r.ours ? num(*r.ours, r.metric == "cycles_to_reasonable" ? "%.0f" : "%.4f") : "-") + " | " +
-         (r.ratio ? num(*r.ratio, "%.2f") : "-") + " |\n";
-  }
-  if (const CaseRun* c1 = find_run(runs, "case1")) {
-    s += "\n### Learning cycles (Case 1)\n\n";
-    s += "\"Cycles to reasonable performance\" = the first cycle whose RMS error is within 10 % of the best RMS "
-         "of the whole run, on every channel J1..J5 at once (and on J3 alone, the joint of the paper's Fig. 6).\n\n";
-    s += "| controller | cycles run | cycles to reasonable (J1..J5) | (J3 only) | J3 RMS per cycle (deg) |\n"
-         "|---|---|---|---|---|\n";
-    std::set<std::string> seen;
-    for (const MetricsRow& r : c1->rows) {
-      if (!seen.insert(r.controller).second) continue;
-      const int n = max_cycle(c1->rows, r.controller);
-      const auto all = cycles_to_reasonable(c1->rows, r.controller, {"J1", "J2", "J3", "J4", "J5"});
-      const auto j3 = cycles_to_reasonable(c1->rows, r.controller, {"J3"});
-      std::string hist;
-      for (int c = 1; c <= n; ++c)
-        if (const MetricsRow* m = find_metric(c1->rows, r.controller, c, "J3"))
-          hist += (hist.empty() ? "" : ", ") + num(m->rms_error, "%.4f");
-      s += "| " + r.controller + " | " + std::to_string(n) + " | " + (all ? std::to_string(*all) : "-") + " | " +
-           (j3 ? std::to_string(*j3) : "-") + " | " + hist + " |\n";
-    }
-  }
-  s += "\n### The paper's claims in this model\n\n| claim | result | numbers |\n|---|---|---|\n";
-  for (const ClaimResult& c : claims) {
-    s += "| " + c.statement + " | " + (c.evaluated ? (c.holds ? "holds" : "**does not hold**") : "not evaluated") +
-         " | " + c.numbers + " |\n";
-  }
-  return s;
+  std::string s = comparison_table_markdown(rows);
+  if (const CaseRun* c1 = find_run(runs, "case1")) s += learning_cycles_markdown(*c1);
+  return s + claims_markdown(claims);
 }
 
 }  // namespace armbench::experiment

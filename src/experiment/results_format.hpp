@@ -56,6 +56,13 @@ inline constexpr std::size_t kMetricsColumns = 10;
 inline constexpr const char* kClaimsHeader =
     "claim,case,channel,metric,statement,unit,sofc,sfrbfnc,sofc_cycle,sfrbfnc_cycle,holds";
 
+// ---- paper_comparison.csv (armbench reproduce): paper and ours in `unit`, ratio = ours / paper ----
+inline constexpr const char* kPaperComparisonHeader = "case,channel,unit,controller,metric,paper,ours,ratio";
+
+// ---- armbench-rt: timing.csv, timing_cycles.csv ----
+inline constexpr const char* kTimingHeader = "quantity,unit,samples,mean,std,min,max,p99,overruns";
+inline constexpr const char* kTimingCyclesHeader = "cycle,t_wake_s,period_us,wake_latency_us,execution_us,overrun";
+
 // ---- timeseries_<controller>_c<cycle>.csv ----
 inline constexpr std::string_view kTimeColumn = "t_s";
 /// Per joint J<i>: reference, measured, error (in the joint's unit: mm for J1, deg for J2..J6),
