@@ -13,12 +13,17 @@
 namespace armbench::app {
 
 int render_case_pictures(const std::filesystem::path& case_yaml, const std::filesystem::path& case_dir,
-                         const std::string& what) {
+                         const std::string& what, bool progress) {
 #ifdef ARMBENCH_HAVE_RENDER
   try {
     const auto model = model::load_urdf(experiment::load_case(case_yaml).urdf.string());
     render::RenderOptions ro;
     ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+    if (progress) {
+      const std::string prefix =
+          "[" + std::filesystem::absolute(case_dir).lexically_normal().filename().string() + "] render ";
+      ro.progress = [prefix](const std::string& line) { std::cerr << prefix << line << std::endl; };
+    }
     render::write_case_renderings(model, case_dir, ro);
   } catch (const std::exception& e) {
     std::cerr << "armbench: error: rendering " << what << (what.empty() ? "" : " ")
@@ -29,6 +34,7 @@ int render_case_pictures(const std::filesystem::path& case_yaml, const std::file
   (void)case_yaml;
   (void)case_dir;
   (void)what;
+  (void)progress;
 #endif
   return 0;
 }

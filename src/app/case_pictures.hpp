@@ -6,12 +6,13 @@
 //          sfrbfnc when it ran, else the first controller present. A failure is printed as
 //          "armbench: error: rendering <what> failed (numbers kept): ..." and returned as
 //          kExitRenderFailed (the numbers stay). In a build without the renderer: nothing, 0.
+//          With `progress`, one line per phase on stderr ("[case1] render frames: 58/114 PNG (50 %), 0.8 s").
 #include <filesystem>
 #include <string>
 
 namespace armbench::app {
 
 int render_case_pictures(const std::filesystem::path& case_yaml, const std::filesystem::path& case_dir,
-                         const std::string& what);
+                         const std::string& what, bool progress);
 
 }  // namespace armbench::app

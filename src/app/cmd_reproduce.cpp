@@ -49,8 +49,8 @@ void print_summary(const experiment::ReproduceResult& r, int jobs) {
 int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
   int status = 0;
   for (const auto& c : r.cases) {
-    const int rc = armbench::app::render_case_pictures(
-        std::filesystem::path(a.experiments) / (c.case_name + ".yaml"), c.dir, c.case_name);
+    const int rc = armbench::app::render_case_pictures(std::filesystem::path(a.experiments) / (c.case_name + ".yaml"),
+                                                       c.dir, c.case_name, !a.quiet);
     if (rc != 0) status = rc;
   }
   return status;
@@ -80,7 +80,7 @@ int run_reproduce(const ReproduceArgs& a) {
   o.out = a.out;
   o.quiet = a.quiet;
   o.jobs = a.jobs;
-  o.command_line = "armbench reproduce --out " + a.out;
+  o.argv = armbench::app::invocation_argv();
   const experiment::ReproduceResult r = experiment::run_reproduction(o);
   print_summary(r, a.jobs);
   const int render_status = a.no_render ? 0 : render_cases(r, a);
@@ -108,7 +108,6 @@ std::function<int()> setup_reproduce(CLI::App& root) {
       ->check(CLI::NonNegativeNumber);
   return [a]() -> int { return run_reproduce(*a); };
 }
-
 
 }  // namespace
 

@@ -50,7 +50,7 @@ std::function<int()> setup_run(CLI::App& root) {
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
     o.quiet = args->quiet;
     o.jobs = args->jobs;
-    o.command_line = "armbench run " + args->case_file + " --out " + args->out;
+    o.argv = armbench::app::invocation_argv();
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
@@ -60,7 +60,8 @@ std::function<int()> setup_run(CLI::App& root) {
                 << (r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0) << ")\n";
     }
     // A failed rendering keeps every number but is not a success.
-    const int render_status = args->no_render ? 0 : armbench::app::render_case_pictures(args->case_file, r.dir, "");
+    const int render_status =
+        args->no_render ? 0 : armbench::app::render_case_pictures(args->case_file, r.dir, "", !args->quiet);
     if (thresholds) {
       if (experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0)
         return armbench::app::kExitThresholdExceeded;
@@ -68,7 +69,6 @@ std::function<int()> setup_run(CLI::App& root) {
     return render_status;
   };
 }
-
 
 }  // namespace
 

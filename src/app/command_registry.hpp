@@ -32,11 +32,15 @@ std::function<int()> add_fk_command(CLI::App& root);
 std::function<int()> add_ik_command(CLI::App& root);
 std::function<int()> add_model_command(CLI::App& root);
 std::function<int()> add_params_command(CLI::App& root);
+std::function<int()> add_readings_command(CLI::App& root);
 std::function<int()> add_render_command(CLI::App& root);  ///< only in a build with the renderer
 std::function<int()> add_reproduce_command(CLI::App& root);
 std::function<int()> add_run_command(CLI::App& root);
 
 /// Every subcommand of the program, in the order `armbench --help` lists them.
 std::vector<CommandEntry> all_commands();
+
+/// The program's argv exactly as given (set by main before parsing), for the manifests.
+const std::vector<std::string>& invocation_argv();
 
 }  // namespace armbench::app

@@ -6,6 +6,10 @@
 
 #include "app/command_registry.hpp"
 
+#ifndef ARMBENCH_VERSION
+#define ARMBENCH_VERSION "unknown"
+#endif
+
 namespace armbench::app {
 
 std::vector<CommandEntry> all_commands() {
@@ -14,6 +18,7 @@ std::vector<CommandEntry> all_commands() {
       {"ik", add_ik_command},
       {"model", add_model_command},
       {"params", add_params_command},
+      {"readings", add_readings_command},
 #ifdef ARMBENCH_HAVE_RENDER
       {"render", add_render_command},
 #endif
@@ -22,13 +27,24 @@ std::vector<CommandEntry> all_commands() {
   };
 }
 
+namespace {
+std::vector<std::string>& argv_storage() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+}  // namespace
+
+const std::vector<std::string>& invocation_argv() { return argv_storage(); }
+
 }  // namespace armbench::app
 
 int main(int argc, char** argv) {
   using namespace armbench::app;
   CLI::App root{"armbench: a testbed for learning robot controllers on a simulated RV-M1 with slide"};
   root.require_subcommand(1);
-  root.set_version_flag("--version", std::string("armbench 0.1.0"));
+  argv_storage().assign(argv, argv + argc);
+  // The same version as every manifest's "armbench_version" (CMake's PROJECT_VERSION).
+  root.set_version_flag("--version", std::string("armbench ") + ARMBENCH_VERSION);
 
   const std::vector<CommandEntry> entries = all_commands();
   std::map<CLI::App*, std::function<int()>> runners;

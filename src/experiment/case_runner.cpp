@@ -16,6 +16,7 @@
 #include "experiment/learned_state.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/resolved_config.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
@@ -72,15 +73,15 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   std::string s;
   char buf[64];
   for (std::size_t j = 0; j < kNumPaperJoints; ++j) {
-    std::snprintf(buf, sizeof buf, "%s%s %.4f", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error);
+    std::snprintf(buf, sizeof buf, "%s%s %.4f %s", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error,
+                  m[j].unit.c_str());
     s += buf;
   }
   return s;
 }
 
 // The case's controllers, or those named by --controllers, with --cycles applied.
-std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml,
-                                              const RunOptions& opt) {
+std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml, const RunOptions& opt) {
   std::vector<ControllerRun> selected;
   if (opt.controllers.empty()) selected = cfg.controllers;
   for (const std::string& name : opt.controllers) {
@@ -181,7 +182,8 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
     result.reported_cycles[j.run->name] = j.run->cycles;
     for (const CycleRecord& rec : j.cycles) {
       write_timeseries_csv(dir / timeseries_file_name(rec.controller, rec.cycle), rec);
-      const auto rows = compute_metrics(p.cfg.name, rec);
+      std::vector<MetricsRow> rows = compute_metrics(p.cfg.name, rec);
+      for (MetricsRow& row : rows) row.reported = rec.cycle == j.run->cycles;
       result.rows.insert(result.rows.end(), rows.begin(), rows.end());
       result.simulated_time_s += p.ref.duration();
     }
@@ -193,7 +195,7 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
   return result;
 }
 
-void write_case_manifest(const PreparedCase& p, const CaseResult& result, const std::string& command_line,
+void write_case_manifest(const PreparedCase& p, const CaseResult& result, const std::vector<std::string>& argv,
                          const fs::path& dir) {
   ManifestInputs mi;
   mi.case_name = p.cfg.name;
@@ -203,7 +205,8 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   mi.simulated_time_s = result.simulated_time_s;
   mi.extra_versions["bullet (btGetVersion)"] = bullet_runtime_version();
   for (const Job& j : p.jobs) mi.controllers.push_back(j.run->name);
-  mi.command_line = command_line;
+  mi.argv = argv;
+  mi.resolved_configuration = resolved_configuration(p.cfg, p.selected, p.actuators);
   nlohmann::json manifest = make_manifest(mi);
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = p.cfg.control_rate_hz;
@@ -228,7 +231,7 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   CaseResult result = write_outputs(p, staging.path());
   result.dir = opt.out;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  write_case_manifest(p, result, opt.command_line, staging.path());
+  write_case_manifest(p, result, opt.argv, staging.path());
   staging.commit();
   return result;
 }

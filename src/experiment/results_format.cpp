@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "common/robot_layout.hpp"
+#include "common/units.hpp"
 
 namespace armbench::experiment {
 
@@ -36,19 +37,36 @@ std::optional<int> timeseries_cycle(const std::string& name, const std::string& 
   return cycle;
 }
 
-std::string column_name(std::string_view label, std::string_view suffix) {
-  std::string name(label);
-  name += suffix;
-  return name;
+namespace {
+std::string quantity_name(std::string_view channel, std::string_view quantity, std::string_view unit) {
+  std::string s;
+  s.reserve(channel.size() + quantity.size() + unit.size() + 2);
+  s.append(channel).append("_").append(quantity).append("_").append(unit);
+  return s;
+}
+}  // namespace
+
+std::string joint_column(std::size_t joint, std::string_view quantity) {
+  const bool voltage = quantity.front() == 'u';  // u, u_fuzzy, u_net: the command and its parts
+  return quantity_name(kJointLabels[joint], quantity,
+                       voltage ? std::string_view("V") : units::controller_unit_name(kJointKinds[joint]));
+}
+
+std::string tool_column(std::string_view axis, std::string_view quantity) {
+  return quantity_name(axis, quantity, "mm");
 }
 
 std::string timeseries_header(bool cartesian) {
   std::string h(kTimeColumn);
+  auto add = [&h](const std::string& name) {
+    h.push_back(',');
+    h.append(name);
+  };
   for (std::size_t j = 0; j < kNumJoints; ++j)
-    for (std::string_view s : kJointColumnSuffixes) h.append(",").append(column_name(kJointLabels[j], s));
+    for (std::string_view q : kJointQuantities) add(joint_column(j, q));
   if (cartesian) {
     for (std::string_view a : kToolAxes)
-      for (std::string_view s : kToolColumnSuffixes) h.append(",").append(column_name(a, s));
+      for (std::string_view q : kToolQuantities) add(tool_column(a, q));
   }
   return h;
 }

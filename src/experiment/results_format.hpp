@@ -7,7 +7,7 @@
 // Inputs : a controller name and a learning-cycle index where a name depends on them.
 // Outputs: file names (relative to a case's run directory or to the results directory) and the
 //          column headers of metrics.csv and timeseries_<controller>_c<cycle>.csv.
-// Depends on nothing but the joint labels, so every layer that reads or writes results links it.
+// Depends on nothing but the joint labels and units, so every layer that reads or writes results links it.
 #include <array>
 #include <optional>
 #include <string>
@@ -45,33 +45,46 @@ inline constexpr std::string_view kTimeseriesPrefix = "timeseries_";
 /// The cycle of `file_name` when it is a time series of `controller`, else nullopt.
 std::optional<int> timeseries_cycle(const std::string& file_name, const std::string& controller);
 
-// ---- metrics.csv ----
-inline constexpr const char* kMetricsHeader =
-    "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs";
-inline constexpr std::size_t kMetricsColumns = 9;
+// Every quantity carries its unit in its column name ("quantity_unit"), or, where the unit varies
+// by row, in a unit column of that row; results/DATA.md gives every column's type, unit and meaning.
 
-// ---- paper_comparison.csv, claims.csv (armbench reproduce) ----
+// ---- metrics.csv ----
+/// One row per case x controller x cycle x channel. `reported` is true on the rows the paper's
+/// comparison uses (the controller's `cycles`: Case 1 SOFC 5, SFRBFNC 2; otherwise 1);
+/// `error_unit` (mm or deg) is the unit of max_abs_error and rms_error on that row.
+inline constexpr const char* kMetricsHeader =
+    "case,controller,cycle,reported,channel,error_unit,max_abs_error,rms_error,control_tv_V,control_max_abs_V";
+inline constexpr std::size_t kMetricsColumns = 10;
+
+// ---- claims.csv ----
+/// One row per claim of the paper: both numbers in `unit`, the cycle each belongs to, and `holds`
+/// (true / false; empty when the claim could not be evaluated).
+inline constexpr const char* kClaimsHeader =
+    "claim,case,channel,metric,statement,unit,sofc,sfrbfnc,sofc_cycle,sfrbfnc_cycle,holds";
+
+// ---- paper_comparison.csv (armbench reproduce): paper and ours in `unit`, ratio = ours / paper ----
 inline constexpr const char* kPaperComparisonHeader = "case,channel,unit,controller,metric,paper,ours,ratio";
-inline constexpr const char* kClaimsHeader = "claim,statement,result,numbers";
 
 // ---- armbench-rt: timing.csv, timing_cycles.csv ----
 inline constexpr const char* kTimingHeader = "quantity,unit,samples,mean,std,min,max,p99,overruns";
 inline constexpr const char* kTimingCyclesHeader = "cycle,t_wake_s,period_us,wake_latency_us,execution_us,overrun";
 
 // ---- timeseries_<controller>_c<cycle>.csv ----
-inline constexpr std::string_view kTimeColumn = "t";
-/// Per joint J<i>: reference, measured, error (mm or deg), command and its fuzzy / network parts (V).
-inline constexpr std::array<std::string_view, 6> kJointColumnSuffixes = {"_ref", "_meas", "_err",
-                                                                         "_u",   "_u_fuzzy", "_u_net"};
-inline constexpr std::string_view kReferenceSuffix = "_ref";
-inline constexpr std::string_view kMeasuredSuffix = "_meas";
+inline constexpr std::string_view kTimeColumn = "t_s";
+/// Per joint J<i>: reference, measured, error (in the joint's unit: mm for J1, deg for J2..J6),
+/// then the command and its fuzzy / network parts (V), in this order.
+inline constexpr std::array<std::string_view, 6> kJointQuantities = {"ref", "meas", "err", "u", "u_fuzzy", "u_net"};
+inline constexpr std::string_view kReference = "ref";
+inline constexpr std::string_view kMeasured = "meas";
 /// Cartesian cases: the tool point's X/Y/Z reference, measured and error (mm).
 inline constexpr std::array<std::string_view, 3> kToolAxes = {"X", "Y", "Z"};
-inline constexpr std::array<std::string_view, 3> kToolColumnSuffixes = {"_ref", "_meas", "_err"};
+inline constexpr std::array<std::string_view, 3> kToolQuantities = {"ref", "meas", "err"};
 
-/// "<label><suffix>", e.g. column_name("J1", kMeasuredSuffix) == "J1_meas".
-std::string column_name(std::string_view label, std::string_view suffix);
-/// The time-series header (no newline): t, the joints' columns, the tool's when `cartesian`.
+/// "J1_ref_mm", "J3_err_deg", "J2_u_V": a quantity of kJointQuantities of joint `joint` (0-based).
+std::string joint_column(std::size_t joint, std::string_view quantity);
+/// "X_meas_mm": a quantity of kToolQuantities of a tool axis.
+std::string tool_column(std::string_view axis, std::string_view quantity);
+/// The time-series header (no newline): t_s, the joints' columns, the tool's when `cartesian`.
 std::string timeseries_header(bool cartesian);
 
 }  // namespace armbench::experiment

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+
 namespace armbench::experiment {
 
 namespace {

@@ -9,14 +9,12 @@
 //                                   (orange) tool paths, a caption naming case, controller, cycle
 //   frames/frame_%05d.png           the motion at options.frame_rate frames per simulated second
 //   motion.mp4                      from the frames when ffmpeg is on PATH (H.264, yuv420p)
-//   square_paths.png                for Cartesian runs of a case directory named "case3" (or
-//                                   options.tool_path_figure = On): desired square and the actual
-//                                   tool paths of SOFC and SFRBFNC, deviation from the desired
-//                                   path magnified options.deviation_magnification times (printed
-//                                   on the image, like the paper's Fig. 10(b))
+//   (Fig. 10(b), the tool paths on the Case 3 square, is a plot of scripts/plot: a figure to be read
+//   as a plot has axes, ticks and a legend, not text burnt into a rendering.)
 // Errors : every failure is a RenderError (distinct type, so a caller can report it and keep
 //          the rest of a reproduction); PNGs are written atomically (tmp + rename).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,12 +42,12 @@ struct RenderOptions {
   bool video = true;              ///< only when frames are written and ffmpeg is on PATH
   double frame_rate = 25.0;       ///< frames per simulated second
   std::size_t max_frames = 1500;  ///< the frame rate is lowered for longer runs
-  enum class Toggle { Auto, On, Off } tool_path_figure = Toggle::Auto;
-  std::vector<std::string> path_controllers = {"sofc", "sfrbfnc"};  ///< compared in square_paths.png
-  double deviation_magnification = 50.0;  ///< actual = desired + factor * (measured - desired)
   Camera camera = default_robot_camera();
   SurfaceFactory surface_factory = osmesa_surface_factory();
   std::filesystem::path out_dir;  ///< empty: the case directory
+  /// Called with one progress line per phase (stills, every quarter of the frames, the video),
+  /// each with its units ("frames: 100/201 (50 %), 2.1 s"); empty: silent.
+  std::function<void(const std::string&)> progress;
 };
 
 struct CaseRenderingReport {

@@ -52,24 +52,27 @@ ColumnIndex index_columns(const std::filesystem::path& csv, const std::string& l
   c.t = *t;
   bool any_joint = false;
   for (std::size_t j = 0; j < kNumJoints; ++j) {
-    c.ref[j] = find(fmt::column_name(kJointLabels[j], fmt::kReferenceSuffix));
-    c.meas[j] = find(fmt::column_name(kJointLabels[j], fmt::kMeasuredSuffix));
+    const std::string ref_name = fmt::joint_column(j, fmt::kReference),
+                      meas_name = fmt::joint_column(j, fmt::kMeasured);
+    c.ref[j] = find(ref_name);
+    c.meas[j] = find(meas_name);
     if (c.ref[j].has_value() != c.meas[j].has_value())
-      throw RenderError(csv.string() + ":1: column " +
-                        fmt::column_name(kJointLabels[j], c.ref[j] ? fmt::kMeasuredSuffix : fmt::kReferenceSuffix) +
-                        " is missing");
+      throw RenderError(csv.string() + ":1: column " + (c.ref[j] ? meas_name : ref_name) + " is missing");
     any_joint = any_joint || c.meas[j].has_value();
   }
-  if (!any_joint) throw RenderError(csv.string() + ":1: missing column 'J1_meas' (no joint columns at all)");
+  if (!any_joint)
+    throw RenderError(csv.string() + ":1: missing column '" + fmt::joint_column(0, fmt::kMeasured) +
+                      "' (no joint columns at all)");
   int tool_cols = 0;
   for (std::size_t a = 0; a < 3; ++a) {
-    c.tool_ref[a] = find(fmt::column_name(fmt::kToolAxes[a], fmt::kReferenceSuffix));
-    c.tool_meas[a] = find(fmt::column_name(fmt::kToolAxes[a], fmt::kMeasuredSuffix));
+    c.tool_ref[a] = find(fmt::tool_column(fmt::kToolAxes[a], fmt::kReference));
+    c.tool_meas[a] = find(fmt::tool_column(fmt::kToolAxes[a], fmt::kMeasured));
     tool_cols += c.tool_ref[a].has_value() + c.tool_meas[a].has_value();
   }
   if (tool_cols != 0 && tool_cols != 6)
-    throw RenderError(csv.string() +
-                      ":1: incomplete tool columns (need all of X_ref,X_meas,Y_ref,Y_meas,Z_ref,Z_meas)");
+    throw RenderError(
+        csv.string() +
+        ":1: incomplete tool columns (need all of X_ref_mm,X_meas_mm,Y_ref_mm,Y_meas_mm,Z_ref_mm,Z_meas_mm)");
   c.has_tool = tool_cols == 6;
   return c;
 }
@@ -177,8 +180,8 @@ std::filesystem::path timeseries_path(const std::filesystem::path& case_dir, con
       if (name.rfind(fmt::kTimeseriesPrefix, 0) == 0) present.push_back(name);
     }
     throw RenderError("run directory " + case_dir.string() + " has no " + std::string(fmt::kTimeseriesPrefix) +
-                      controller + "_c<N>.csv (time series present: " +
-                      (present.empty() ? "none" : comma_list(present)) + ")");
+                      controller +
+                      "_c<N>.csv (time series present: " + (present.empty() ? "none" : comma_list(present)) + ")");
   }
   const int chosen = cycle.value_or(cycles.back());
   if (std::find(cycles.begin(), cycles.end(), chosen) == cycles.end()) {
