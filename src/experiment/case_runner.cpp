@@ -166,6 +166,7 @@ void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progre
     worker();
   } else {
     std::vector<std::thread> threads;
+    threads.reserve(static_cast<std::size_t>(nthreads));
     for (int t = 0; t < nthreads; ++t) threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
   }
