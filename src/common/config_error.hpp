@@ -8,7 +8,7 @@ namespace armbench {
 
 class ConfigError : public std::runtime_error {
  public:
-  ConfigError(std::string file, int line, std::string field, std::string value, const std::string& problem)
+  ConfigError(std::string file, int line, std::string field, std::string value, std::string problem)
       : std::runtime_error(format(file, line, field, value, problem)),
         file_(std::move(file)),
         line_(line),

@@ -11,3 +11,19 @@ add_test(NAME ParameterReference.DetectsAStaleCopy
                  --check ${PROJECT_SOURCE_DIR}/models/README.md)
 set_tests_properties(ParameterReference.DetectsAStaleCopy PROPERTIES PASS_REGULAR_EXPRESSION "is stale")
 set_tests_properties(ParameterReference.IsCurrent ParameterReference.DetectsAStaleCopy PROPERTIES LABELS "cli")
+
+# Every cmd_<name>.cpp of src/app is a subcommand the program lists (main.cpp's all_commands() and
+# src/app/CMakeLists.txt name each one; a file missing from either would be a dead subcommand).
+# `render` only in a build with the renderer.
+file(GLOB _armbench_command_files RELATIVE ${PROJECT_SOURCE_DIR}/src/app ${PROJECT_SOURCE_DIR}/src/app/cmd_*.cpp)
+set(_armbench_commands "")
+foreach(f ${_armbench_command_files})
+  string(REGEX REPLACE "^cmd_(.*)\\.cpp$" "\\1" name ${f})
+  if(NOT name STREQUAL "render" OR ARMBENCH_BUILD_RENDER)
+    list(APPEND _armbench_commands ${name})
+  endif()
+endforeach()
+add_test(NAME cli_every_command_file_is_a_subcommand
+         COMMAND sh -c "help=$(\"$0\" --help) || exit 1; for c in \"$@\"; do printf '%s\\n' \"$help\" | grep -Eq \"^  $c +\" || { echo \"cmd_$c.cpp is not a subcommand of armbench\"; exit 1; }; done; echo ok"
+                 $<TARGET_FILE:armbench> ${_armbench_commands})
+set_tests_properties(cli_every_command_file_is_a_subcommand PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "^ok")
