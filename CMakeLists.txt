@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(armbench VERSION 0.1.0 LANGUAGES C CXX)
 
 # Layers of src/ (dependencies point one way, left to right):
-#   common -> control (Eigen only)  |  kinematics -> trajectory -> model -> plant -> experiment -> render -> app
+#   common -> control (Eigen only)  |  kinematics -> trajectory -> model -> plant -> experiment -> identify -> render -> app
 # Each layer is its own library target; a layer that is not present yet is skipped, so the tree
 # configures at every commit.
 set(CMAKE_CXX_STANDARD 20)
@@ -34,7 +34,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment render app)
+foreach(layer common control kinematics trajectory model plant experiment identify render app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
   endif()

@@ -6,7 +6,7 @@ add_executable(armbench main.cpp ${ARMBENCH_COMMAND_SOURCES})
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench PRIVATE CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_warnings)
 foreach(lib armbench_control armbench_kinematics armbench_trajectory armbench_model armbench_plant
-            armbench_experiment armbench_render)
+            armbench_experiment armbench_identify armbench_render)
   if(TARGET ${lib})
     target_link_libraries(armbench PRIVATE ${lib})
   endif()

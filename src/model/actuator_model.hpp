@@ -1,9 +1,11 @@
 #pragma once
 // The drive train of each joint, read from models/rvm1_slide.actuators.yaml (SI units throughout).
 //
-// Inputs : the actuator YAML (one entry per joint J1..J6, every key required, unknown keys rejected).
+// Inputs : the actuator YAML (one entry per joint J1..J6, unknown keys rejected; every key required
+//          but the amplifier mode keys, whose defaults are the voltage-mode amplifier).
 // Outputs: ActuatorSet, one immutable ActuatorSpec per joint, consumed by the plant's drive model:
-//          command voltage -> saturation (+-command_limit) -> amplifier (gain, supply rail)
+//          command voltage -> saturation (+-command_limit) -> amplifier (mode: voltage, current or
+//          velocity; supply rail; optional IR compensation)
 //          -> DC motor (L di/dt = V - R i - Kb w, |i| <= current_limit; J_m dw/dt = Kt i - ...)
 //          -> gearbox / ball screw (ratio) with a backlash dead band and a stiff damped transmission
 //          -> link force/torque. Friction on the motor side and on the joint side. Motor-shaft encoder.
@@ -13,6 +15,7 @@
 #include <cstdint>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 #include "common/robot_layout.hpp"
 
@@ -31,13 +34,27 @@ struct FrictionSpec {
   double smoothing_velocity = 0.0;  ///< joint side only: tanh scale, rad/s or m/s (> 0)
 };
 
+/// What the servo amplifier regulates (models/README.md "Amplifier modes" has the equations):
+///  Voltage : V = gain u (a PWM amplifier without inner loops; the committed model),
+///  Current : i_ref = (u / command_limit) current_limit through a first-order current loop
+///            (a torque-mode amplifier),
+///  Velocity: w_ref = (u / command_limit) supply / kb, V = G (w_ref - w_tach) + kb w_ref with a
+///            first-order tachometer filter (a velocity-mode amplifier with tachometer feedback).
+enum class AmplifierMode : std::uint8_t { Voltage, Current, Velocity };
+inline constexpr std::string_view kAmplifierModeNames[] = {"voltage", "current", "velocity"};
+
 struct ActuatorSpec {
   JointKind kind = JointKind::Revolute;
-  // Amplifier (voltage mode, current limited).
+  // Amplifier (current limited).
+  AmplifierMode amplifier_mode = AmplifierMode::Voltage;
   double command_limit = 10.0;   ///< V, the PCI-8136 D/A range: commands are clamped to +-this
   double amplifier_gain = 2.4;   ///< motor volts per command volt
   double supply_voltage = 24.0;  ///< V, the amplifier's output rail
   double current_limit = 4.0;    ///< A, amplifier current limit
+  double current_bandwidth = 1000.0;  ///< Hz, current loop (current mode)
+  double velocity_gain = 50.0;        ///< velocity loop gain G / kb, V/(rad/s) per V s/rad (velocity mode)
+  double tach_bandwidth = 500.0;      ///< Hz, tachometer filter (velocity mode)
+  double ir_compensation = 0.0;       ///< V += ir_compensation R i (voltage and velocity modes; 0: off)
   // Brushed DC motor.
   double kt = 0.05;             ///< N m / A
   double kb = 0.05;             ///< V s / rad

@@ -13,6 +13,41 @@ constexpr double kQuadratures[] = {1.0, 2.0, 4.0};
 
 bool prismatic(std::size_t joint) { return kJointKinds[joint] == JointKind::Prismatic; }
 
+// The amplifier's mode and its loops: optional keys (the defaults are the voltage-mode amplifier
+// every committed result was made with). The paper does not state its amplifiers' mode.
+void add_amplifier_mode(params::Schema<AS>& s) {
+  s.add(per_joint_field<AS, &A::amplifier_mode>(
+      {.key = "amplifier.mode",
+       .unit = "",
+       .source = "not stated by the paper (+-10 V commands); voltage: the committed model",
+       .meaning = "what the amplifier regulates: voltage, current (torque) or velocity (tachometer)",
+       .choices = kAmplifierModeNames}));
+  s.add(per_joint_field<AS, &A::current_bandwidth>(
+      {.key = "amplifier.current_bandwidth",
+       .unit = "Hz",
+       .physical = params::positive(),
+       .source = "estimate: torque-mode servo amplifiers close the current loop at 0.5-2 kHz",
+       .meaning = "current-loop bandwidth (current mode)"}));
+  s.add(per_joint_field<AS, &A::velocity_gain>(
+      {.key = "amplifier.velocity_gain",
+       .unit = "1",
+       .physical = params::positive(),
+       .source = "estimate: G = 50 kb, a stiff tachometer loop",
+       .meaning = "velocity-loop gain G / kb (velocity mode)"}));
+  s.add(per_joint_field<AS, &A::tach_bandwidth>(
+      {.key = "amplifier.tach_bandwidth",
+       .unit = "Hz",
+       .physical = params::positive(),
+       .source = "estimate: tachometer ripple filters of a few hundred Hz",
+       .meaning = "tachometer filter bandwidth (velocity mode)"}));
+  s.add(per_joint_field<AS, &A::ir_compensation>(
+      {.key = "amplifier.ir_compensation",
+       .unit = "1",
+       .physical = params::closed(0.0, 1.0),
+       .source = "estimate: off (0); IR compensation adds an estimate of the resistive drop",
+       .meaning = "V += ir_compensation R i (voltage and velocity modes)"}));
+}
+
 void add_amplifier_and_motor(params::Schema<AS>& s) {
   s.add(per_joint_field<AS, &A::command_limit>({.key = "amplifier.command_limit",
                                                 .unit = "V",
@@ -214,6 +249,7 @@ void add_encoder(params::Schema<AS>& s) {
 params::Schema<AS> build() {
   params::Schema<AS> s("actuator parameters", kJointLabels);
   add_amplifier_and_motor(s);
+  add_amplifier_mode(s);
   add_transmission(s);
   add_motor_friction(s);
   add_joint_friction(s);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace armbench::plant {
 
@@ -32,13 +33,57 @@ double DriveTrain::transmission(double q, double qd) const {
   return engaged > 0.0 ? std::max(tau, 0.0) : std::min(tau, 0.0);
 }
 
+void DriveTrain::update_decays(double dt) {
+  if (dt == decay_dt_) return;  // the decays over dt, computed once per step size
+  decay_ = std::exp(-spec_.resistance * dt / spec_.inductance);
+  current_decay_ = std::exp(-2.0 * std::numbers::pi * spec_.current_bandwidth * dt);
+  tach_decay_ = std::exp(-2.0 * std::numbers::pi * spec_.tach_bandwidth * dt);
+  decay_dt_ = dt;
+}
+
+// Current (torque) mode: i_ref = (u / command_limit) i_max, first-order loop
+// i(t + dt) = i_ref + (i - i_ref) exp(-2 pi f_c dt); the amplifier outputs the voltage that makes
+// the armature (exact over dt, see armature()) reach that current, within its rail.
+double DriveTrain::current_loop_voltage() const {
+  const MotorState& s = state_;
+  const double i_ref = s.command / spec_.command_limit * spec_.current_limit;
+  const double i_next = i_ref + (s.current - i_ref) * current_decay_;
+  const double i_inf = (i_next - s.current * decay_) / (1.0 - decay_);
+  return spec_.resistance * i_inf + spec_.kb * s.speed;
+}
+
+// Velocity mode with tachometer feedback: w_ref = (u / command_limit) supply / kb (full command =
+// no-load speed at the rail), tachometer w_t low-pass filtered at f_t,
+// V = G (w_ref - w_t) + kb w_ref with G = velocity_gain kb.
+double DriveTrain::velocity_loop_voltage() {
+  MotorState& s = state_;
+  s.tach_speed = s.speed + (s.tach_speed - s.speed) * tach_decay_;
+  const double w_ref = s.command / spec_.command_limit * spec_.supply_voltage / spec_.kb;
+  return spec_.velocity_gain * spec_.kb * (w_ref - s.tach_speed) + spec_.kb * w_ref;
+}
+
 // Card output clamp and amplifier: the command after the clamp and the terminal voltage.
-double DriveTrain::amplifier(double command_volts) {
+double DriveTrain::amplifier(double command_volts, double dt) {
   MotorState& s = state_;
   const double u = std::isfinite(command_volts) ? command_volts : 0.0;
   s.command = std::clamp(u, -spec_.command_limit, spec_.command_limit);
   s.command_saturated = std::abs(u) > spec_.command_limit;
-  const double v_amp = spec_.amplifier_gain * s.command;
+  update_decays(dt);
+  double v_amp = 0.0;
+  switch (spec_.amplifier_mode) {
+    case model::AmplifierMode::Voltage:
+      v_amp = spec_.amplifier_gain * s.command;
+      break;
+    case model::AmplifierMode::Current:
+      v_amp = current_loop_voltage();
+      break;
+    case model::AmplifierMode::Velocity:
+      v_amp = velocity_loop_voltage();
+      break;
+  }
+  // IR compensation: the resistive drop of the last current added (a current loop needs none).
+  if (spec_.ir_compensation > 0.0 && spec_.amplifier_mode != model::AmplifierMode::Current)
+    v_amp += spec_.ir_compensation * spec_.resistance * s.current;
   s.voltage_saturated = std::abs(v_amp) > spec_.supply_voltage;
   return std::clamp(v_amp, -spec_.supply_voltage, spec_.supply_voltage);
 }
@@ -47,10 +92,7 @@ double DriveTrain::amplifier(double command_volts) {
 void DriveTrain::armature(double v, double dt) {
   MotorState& s = state_;
   const double i_inf = (v - spec_.kb * s.speed) / spec_.resistance;
-  if (dt != decay_dt_) {  // the armature's decay over dt, computed once per step size
-    decay_ = std::exp(-spec_.resistance * dt / spec_.inductance);
-    decay_dt_ = dt;
-  }
+  update_decays(dt);
   double i = i_inf + (s.current - i_inf) * decay_;
   s.current_limited = std::abs(i) > spec_.current_limit;
   if (s.current_limited) {
@@ -102,7 +144,7 @@ double DriveTrain::step(double command_volts, double q, double qd, double dt) {
   const double tau_link = transmission(q, qd);
   state_.transmission_torque = tau_link;
   state_.deflection = state_.angle / ratio_ - q;
-  armature(amplifier(command_volts), dt);
+  armature(amplifier(command_volts, dt), dt);
   rotor(tau_link, dt);
   return tau_link;
 }

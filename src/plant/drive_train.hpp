@@ -4,7 +4,8 @@
 // Inputs (per step): command voltage (V), link position q and velocity qd at the joint (SI), dt.
 // Output           : the transmission force/torque on the link (N or N m, SI), whose reaction
 //                    (divided by the ratio) loads the motor.
-// Chain: u -> clamp(+-command_limit) -> amplifier gain -> clamp(+-supply) -> armature
+// Chain: u -> clamp(+-command_limit) -> amplifier (voltage, current or velocity mode, optional IR
+//        compensation; models/README.md "Amplifier modes") -> clamp(+-supply) -> armature
 //        L di/dt = V - R i - Kb w (exact exponential over dt for frozen w; |i| <= current_limit)
 //        -> rotor J_m dw/dt = Kt i - tau_t / r - friction_m(w)   (semi-implicit; stick-slip)
 //        -> transmission tau_t = dz(theta_m / r - q) k + c (w / r - qd) in contact, 0 inside the
@@ -20,6 +21,7 @@ struct MotorState {
   double speed = 0.0;                ///< rad/s
   double current = 0.0;              ///< A
   double voltage = 0.0;              ///< amplifier output (terminal) voltage, V
+  double tach_speed = 0.0;           ///< filtered tachometer reading of the motor speed, rad/s (velocity mode)
   double command = 0.0;              ///< command after the +-command_limit clamp, V
   double transmission_torque = 0.0;  ///< on the link, N or N m
   double deflection = 0.0;           ///< theta_m / r - q at the joint, m or rad (inside +-backlash/2: no contact)
@@ -48,7 +50,10 @@ class DriveTrain {
 
  private:
   double transmission(double q, double qd) const;
-  double amplifier(double command_volts);
+  double amplifier(double command_volts, double dt);
+  double current_loop_voltage() const;
+  double velocity_loop_voltage();
+  void update_decays(double dt);
   void armature(double v, double dt);
   void rotor(double tau_link, double dt);
   model::ActuatorSpec spec_;
@@ -56,6 +61,8 @@ class DriveTrain {
   double ratio_ = 1.0;
   double decay_dt_ = 0.0;  ///< the dt decay_ was computed for (0: none yet)
   double decay_ = 0.0;     ///< exp(-R dt / L)
+  double current_decay_ = 0.0;  ///< exp(-2 pi current_bandwidth dt)
+  double tach_decay_ = 0.0;     ///< exp(-2 pi tach_bandwidth dt)
   MotorState state_;
 };
 

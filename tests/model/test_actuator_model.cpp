@@ -8,6 +8,8 @@
 
 #include "common/config_error.hpp"
 #include "model/actuator_model.hpp"
+#include "model/actuator_schema.hpp"
+#include "model/actuator_writer.hpp"
 
 namespace {
 using namespace armbench;
@@ -96,6 +98,25 @@ TEST(ActuatorModelBadInput, MissingJointAndBadQuadrature) {
 
 TEST(ActuatorModelBadInput, BreakawayBelowCoulomb) {
   expect_error(replace_once(read(kYaml), "breakaway: 0.39", "breakaway: 0.1"), "breakaway", "0.1");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ActuatorWriter, WrittenModelReadsBackBitForBit) {
+  using namespace armbench;
+  auto set = model::load_actuators(kYaml);
+  set[2].amplifier_mode = model::AmplifierMode::Velocity;
+  set[2].rotor_inertia = 1.2345678901234567e-5;
+  set[0].screw_lead = 0.0101;
+  set[4].ir_compensation = 0.3;
+  const std::string text = model::actuator_yaml(set, {"written by the test"});
+  const auto back = model::parse_actuators(text, "written.yaml");
+  const auto& schema = model::actuator_schema();
+  for (const auto& p : schema.parameters()) EXPECT_EQ(p.get(back), p.get(set)) << p.spec.key;
+  EXPECT_EQ(back[2].amplifier_mode, model::AmplifierMode::Velocity);
+  EXPECT_EQ(model::actuator_yaml(back, {"written by the test"}), text);
 }
 
 }  // namespace

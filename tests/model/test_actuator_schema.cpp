@@ -20,9 +20,14 @@ TEST(ActuatorSchema, EveryValueOfTheShippedFileIsDeclaredAndReadable) {
   for (const auto& p : s.parameters()) {
     EXPECT_TRUE(keys.insert(p.spec.key).second) << p.spec.key;
     EXPECT_EQ(p.shape, params::Shape::PerJoint) << p.spec.key;
-    EXPECT_TRUE(p.spec.required) << p.spec.key;
+    // The amplifier-mode keys are optional: absent, they keep the voltage-mode amplifier every
+    // committed result was made with (models/README.md "Amplifier modes").
+    const bool mode_key = p.spec.key == "amplifier.mode" || p.spec.key == "amplifier.current_bandwidth" ||
+                          p.spec.key == "amplifier.velocity_gain" || p.spec.key == "amplifier.tach_bandwidth" ||
+                          p.spec.key == "amplifier.ir_compensation";
+    EXPECT_EQ(p.spec.required, !mode_key) << p.spec.key;
     EXPECT_FALSE(p.spec.source.empty()) << p.spec.key;
-    EXPECT_FALSE(p.spec.unit.empty()) << p.spec.key;
+    EXPECT_TRUE(!p.spec.unit.empty() || p.type == params::Type::Choice) << p.spec.key;
   }
   EXPECT_EQ(s.get(set, "J1.motor.kt"), 0.053);
   EXPECT_EQ(s.get(set, "J5.motor.kt"), 0.040);

@@ -6,6 +6,7 @@ add_executable(test_plant
   test_pendulum.cpp
   test_gravity_torque.cpp
   test_drive_train.cpp
+  test_amplifier_modes.cpp
   test_robot_plant.cpp
   test_multibody_stepping.cpp)
 target_link_libraries(test_plant PRIVATE armbench_plant_bullet GTest::gtest_main armbench_warnings)

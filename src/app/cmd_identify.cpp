@@ -1,0 +1,65 @@
+// `armbench identify SPEC.yaml --out DIR`: fits the plant's parameters to recorded runs or
+// published metrics (src/identify). `--throughput N` instead measures evaluations per second on
+// 1 and on 2 threads, side by side.
+#include <iostream>
+
+#include "app/command_registry.hpp"
+
+#ifdef ARMBENCH_HAVE_IDENTIFY
+#include <memory>
+
+#include "identify/identification.hpp"
+#include "identify/report.hpp"
+
+namespace {
+
+using namespace armbench;
+
+struct IdentifyArgs {
+  std::string spec, out;
+  int threads = 0;
+  int throughput = 0;
+  bool quiet = false;
+};
+
+std::function<int()> setup_identify(CLI::App& root) {
+  auto args = std::make_shared<IdentifyArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "identify", "Fit the plant's uncertain parameters to recorded runs or published metrics (identify spec YAML)");
+  cmd->footer(armbench::app::kExitCodeFooter);
+  cmd->add_option("spec", args->spec, "identification spec, e.g. experiments/identify/j3_inertia.yaml")->required();
+  cmd->add_option("--out", args->out, "output directory (replaced only when the identification succeeds)");
+  cmd->add_option("--threads", args->threads, "evaluation threads (default: the spec's, else every core)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--throughput", args->throughput,
+                  "measure evaluations per second of N design points on 1 and on 2 threads; fits nothing")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  return [args]() -> int {
+    if (args->throughput > 0) {
+      const auto t = identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput));
+      std::cout << "evaluations: " << t.evaluations << "\n1 thread: " << identify::fmt(t.per_second_1)
+                << " eval/s\n2 threads: " << identify::fmt(t.per_second_2)
+                << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1) << "x\n";
+      return 0;
+    }
+    if (args->out.empty()) throw std::invalid_argument("--out is required (unless --throughput)");
+    identify::IdentifyOptions o;
+    o.spec = args->spec;
+    o.out = args->out;
+    o.threads = args->threads;
+    o.quiet = args->quiet;
+    const identify::IdentifySummary s = identify::run_identification(o);
+    if (!args->quiet)
+      std::cerr << "[identify] wrote " << args->out << ": objective " << identify::fmt(s.objective_before) << " -> "
+                << identify::fmt(s.objective_after) << ", " << s.evaluations << " evaluations ("
+                << s.from_checkpoint << " from the cache) in " << identify::fmt(s.wall_s) << " s on "
+                << s.threads << " threads\n";
+    return 0;
+  };
+}
+
+const bool registered = armbench::app::register_command("identify", setup_identify);
+
+}  // namespace
+#endif

@@ -1,0 +1,69 @@
+// The actuator YAML writer (see actuator_writer.hpp): the schema's keys nested by their dotted
+// groups, the innermost group of each joint as one flow mapping per line.
+#include "model/actuator_writer.hpp"
+
+#include <map>
+
+#include "model/actuator_schema.hpp"
+
+namespace armbench::model {
+namespace {
+
+// One level of the key tree of a joint: leaves (in schema order) and sub-groups (in first-seen order).
+struct Group {
+  std::vector<std::pair<std::string, std::string>> leaves;
+  std::vector<std::pair<std::string, Group>> groups;
+  Group& child(const std::string& name) {
+    for (auto& g : groups)
+      if (g.first == name) return g.second;
+    groups.emplace_back(name, Group{});
+    return groups.back().second;
+  }
+};
+
+void insert(Group& root, const std::string& key, const std::string& value) {
+  Group* g = &root;
+  std::size_t begin = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', begin)) {
+    g = &g->child(key.substr(begin, dot - begin));
+    begin = dot + 1;
+  }
+  g->leaves.emplace_back(key.substr(begin), value);
+}
+
+void emit(const Group& g, const std::string& indent, std::string& out) {
+  for (const auto& [name, sub] : g.groups) {
+    if (sub.groups.empty()) {
+      out += indent + name + ": {";
+      for (std::size_t i = 0; i < sub.leaves.size(); ++i)
+        out += (i ? ", " : "") + sub.leaves[i].first + ": " + sub.leaves[i].second;
+      out += "}\n";
+    } else {
+      out += indent + name + ":\n";
+      emit(sub, indent + "  ", out);
+    }
+  }
+  for (const auto& [name, value] : g.leaves) out += indent + name + ": " + value + "\n";
+}
+
+}  // namespace
+
+std::string actuator_yaml(const ActuatorSet& set, const std::vector<std::string>& header_comments) {
+  const params::Schema<ActuatorSet>& schema = actuator_schema();
+  std::string out;
+  for (const std::string& line : header_comments) out += "# " + line + "\n";
+  out += "actuators:\n";
+  for (std::size_t j = 0; j < schema.joint_labels().size(); ++j) {
+    Group joint;
+    for (const auto& p : schema.parameters()) {
+      if (!p.applies(j)) continue;
+      const double v = p.get(set)[j];
+      insert(joint, p.spec.key, params::format_value(v, p.type, p.spec.choices));
+    }
+    out += "  " + std::string(schema.joint_labels()[j]) + ":\n";
+    emit(joint, "    ", out);
+  }
+  return out;
+}
+
+}  // namespace armbench::model
