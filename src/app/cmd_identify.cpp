@@ -40,7 +40,9 @@ std::function<int()> setup_identify(CLI::App& root) {
       const auto t = identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput));
       std::cout << "evaluations: " << t.evaluations << "\n1 thread: " << identify::fmt(t.per_second_1)
                 << " eval/s\n2 threads: " << identify::fmt(t.per_second_2)
-                << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1) << "x\n";
+                << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1)
+                << "x\nCPU per evaluation: " << identify::fmt(t.cpu_per_evaluation_1) << " s on 1 thread, "
+                << identify::fmt(t.cpu_per_evaluation_2) << " s on 2 threads\n";
       return 0;
     }
     if (args->out.empty()) throw std::invalid_argument("--out is required (unless --throughput)");

@@ -2,6 +2,7 @@
 #include "identify/identification.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <thread>
 
@@ -75,18 +76,20 @@ ThroughputSummary measure_throughput(const std::filesystem::path& spec_file, std
   const Evaluator evaluator(spec);
   const ParameterSpace space(spec.parameters);
   const auto points = latin_hypercube(evaluations, space.continuous(), spec.optimizer.seed);
-  auto rate = [&](int threads) {
+  const double n = static_cast<double>(points.size());
+  auto rate = [&](int threads, double& cpu_per_evaluation) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     parallel_for(points.size(), threads, [&](std::size_t i) {
       evaluator.evaluate(space.values(i % space.combinations(), points[i]));
     });
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return static_cast<double>(points.size()) / s;
+    cpu_per_evaluation = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / n;
+    return n / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   ThroughputSummary t;
   t.evaluations = evaluations;
-  t.per_second_1 = rate(1);
-  t.per_second_2 = rate(2);
+  t.per_second_1 = rate(1, t.cpu_per_evaluation_1);
+  t.per_second_2 = rate(2, t.cpu_per_evaluation_2);
   return t;
 }
 

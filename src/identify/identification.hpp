@@ -33,6 +33,9 @@ IdentifySummary run_identification(const IdentifyOptions& options);
 struct ThroughputSummary {
   std::size_t evaluations = 0;
   double per_second_1 = 0.0, per_second_2 = 0.0;  ///< on 1 and on 2 threads, measured side by side
+  /// Process CPU seconds per evaluation in each phase: equal when the threads do not serialize
+  /// (on a machine whose cores are busy with other work the wall-clock scaling can be lower).
+  double cpu_per_evaluation_1 = 0.0, cpu_per_evaluation_2 = 0.0;
 };
 
 /// Evaluates the same `evaluations` design points of the spec on 1 and then on 2 threads.
