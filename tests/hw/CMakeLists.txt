@@ -3,6 +3,7 @@
 #   test_hw_trips   armbench-rt processes on the virtual card: each trip, bad input, self-test; every
 #                   stop signal, a crash, kill -9 + --zero-outputs, stuck outputs (label hil)
 #   test_hw_hil     Case 2 in real time on the virtual card vs the simulator runner (label hil)
+#   test_hw_hil_identify  armbench identify fits the card's plant from an armbench-rt run (label hil)
 #   hw_package*     cpack -> scripts/flash --root / --ssh (fake host) through dpkg -> the installed binary
 #                   passes --self-test; conffile kept; lintian, hardening, unit sandbox, man pages (label package)
 if(NOT TARGET armbench_virtual_card_core)
@@ -47,6 +48,14 @@ if(TARGET armbench AND TARGET armbench_case)
   add_dependencies(test_hw_hil armbench-rt armbench)
   # RUN_SERIAL: a real-time run shares the two cores with nothing else of the suite.
   gtest_discover_tests(test_hw_hil DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+if(TARGET armbench AND TARGET armbench_identify)
+  # Identification from a real-time run on the virtual card (armbench-rt's timeseries CSV as the target).
+  add_executable(test_hw_hil_identify test_hil_identify.cpp)
+  target_link_libraries(test_hw_hil_identify PRIVATE armbench_model GTest::gtest_main armbench_warnings)
+  target_compile_definitions(test_hw_hil_identify PRIVATE ${_hw_defs} ARMBENCH_EXE="$<TARGET_FILE:armbench>")
+  add_dependencies(test_hw_hil_identify armbench-rt armbench)
+  gtest_discover_tests(test_hw_hil_identify DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hil TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The package (label package): cpack builds it once (fixture hw_deb); then its contents and the
