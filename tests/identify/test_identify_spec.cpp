@@ -114,3 +114,22 @@ TEST(ParameterSpace, LogScaleAndCombinations) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(IdentifySpec, CommittedExampleSpecsLoad) {
+  using namespace armbench;
+  const auto j3 = identify::load_identify_spec(source_dir() / "experiments/identify/j3_drive.yaml");
+  EXPECT_EQ(j3.parameters.size(), 4u);
+  EXPECT_EQ(j3.targets[0].recorded.t.size(), 901u);
+  const auto paper = identify::load_identify_spec(source_dir() / "experiments/identify/paper_sofc.yaml");
+  ASSERT_EQ(paper.experiments.size(), 3u);
+  EXPECT_EQ(paper.experiments[0].run.cycles, 5);
+  EXPECT_EQ(paper.experiments[1].chain_from, 0);  // Case 2 from Case 1's learned state
+  EXPECT_EQ(paper.experiments[2].chain_from, 0);
+  EXPECT_EQ(paper.targets.size(), 16u);
+  EXPECT_EQ(paper.targets[0].cycle, 5);
+  EXPECT_EQ(identify::ParameterSpace(paper.parameters).combinations(), 3u);
+}
+
+}  // namespace
