@@ -19,3 +19,11 @@ target_compile_definitions(test_identify_truth PRIVATE ARMBENCH_SOURCE_DIR="${PR
 add_dependencies(test_identify_truth armbench)
 gtest_discover_tests(test_identify_truth WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      PROPERTIES LABELS "simulation" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# The CLI on a bad spec: the error names file, line and field, the exit code is 2, nothing is written.
+add_test(NAME cli_identify_rejects_a_bad_spec
+         COMMAND sh -c "\"$1\" identify \"$2\" --out \"$3\" 2>&1; rc=$?; test $rc -eq 2 && echo EXIT_2; test -e \"$3\" || echo NOTHING_WRITTEN" sh
+                 $<TARGET_FILE:armbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_bounds.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_spec_out)
+set_tests_properties(cli_identify_rejects_a_bad_spec PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_bounds.yaml:3: field 'parameters\\[0\\]\\.bounds'.*reversed.*EXIT_2.*NOTHING_WRITTEN")
