@@ -12,14 +12,11 @@ namespace {
 
 constexpr double kStep = 0.01;  ///< normalized: 1 % of the bound range (or of its log)
 
-}  // namespace
-
-std::vector<SensitivityRow> sensitivity(const Evaluator& evaluator, const ParameterSpace& space,
-                                        std::size_t combination, const std::vector<double>& x,
-                                        const IdentifiabilitySpec& spec, int threads) {
-  const std::size_t n = space.continuous();
-  std::vector<SensitivityRow> rows(n);
-  if (n == 0) return rows;
+// d r / d x by central differences (one-sided at a bound), the 2n evaluations in parallel; a
+// column whose evaluations were penalised stays zero (no information).
+Eigen::MatrixXd residual_jacobian(const Evaluator& evaluator, const ParameterSpace& space, std::size_t combination,
+                                  const std::vector<double>& x, int threads) {
+  const std::size_t n = x.size();
   std::vector<std::vector<double>> points(2 * n, x);
   for (std::size_t i = 0; i < n; ++i) {
     points[2 * i][i] = std::min(1.0, x[i] + kStep);
@@ -38,6 +35,29 @@ std::vector<SensitivityRow> sensitivity(const Evaluator& evaluator, const Parame
     for (std::size_t r = 0; r < m; ++r)
       jac(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) = (plus.residuals[r] - minus.residuals[r]) / dx;
   }
+  return jac;
+}
+
+// |J_i - J_o c|^2 with c the least-squares compensation by the other columns J_o.
+double unexplained_by_others(const Eigen::MatrixXd& jac, Eigen::Index i) {
+  const Eigen::VectorXd col = jac.col(i);
+  if (jac.cols() < 2) return col.squaredNorm();
+  Eigen::MatrixXd others(jac.rows(), jac.cols() - 1);
+  for (Eigen::Index j = 0, c = 0; j < jac.cols(); ++j)
+    if (j != i) others.col(c++) = jac.col(j);
+  const Eigen::VectorXd coef = others.completeOrthogonalDecomposition().solve(col);
+  return (col - others * coef).squaredNorm();
+}
+
+}  // namespace
+
+std::vector<SensitivityRow> sensitivity(const Evaluator& evaluator, const ParameterSpace& space,
+                                        std::size_t combination, const std::vector<double>& x,
+                                        const IdentifiabilitySpec& spec, int threads) {
+  const std::size_t n = space.continuous();
+  std::vector<SensitivityRow> rows(n);
+  if (n == 0) return rows;
+  const Eigen::MatrixXd jac = residual_jacobian(evaluator, space, combination, x, threads);
   const auto& params = evaluator.spec().parameters;
   for (std::size_t i = 0; i < n; ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
@@ -47,16 +67,7 @@ std::vector<SensitivityRow> sensitivity(const Evaluator& evaluator, const Parame
     row.gradient_norm = col.norm();
     const double d = space.unit_step(i, space.to_value(i, x[i]), spec.relative_change);
     row.alone = col.squaredNorm() * d * d;
-    // Schur complement of J^T J in i: what is left of column i after the best compensation by the others.
-    double unexplained = col.squaredNorm();
-    if (n > 1) {
-      Eigen::MatrixXd others(jac.rows(), static_cast<Eigen::Index>(n - 1));
-      for (std::size_t j = 0, c = 0; j < n; ++j)
-        if (j != i) others.col(static_cast<Eigen::Index>(c++)) = jac.col(static_cast<Eigen::Index>(j));
-      const Eigen::VectorXd coef = others.completeOrthogonalDecomposition().solve(col);
-      unexplained = (col - others * coef).squaredNorm();
-    }
-    row.profile = unexplained * d * d;
+    row.profile = unexplained_by_others(jac, ii) * d * d;
     row.determined = row.profile >= spec.min_increase;
     for (std::size_t j = 0; j < n; ++j) {
       const Eigen::VectorXd other = jac.col(static_cast<Eigen::Index>(j));

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/config_error.hpp"
 #include "identify/identify_spec.hpp"
 #include "identify/spec_parts.hpp"
 #include "model/actuator_model.hpp"
@@ -55,7 +56,9 @@ void read_continuous(const YamlNode& p, const KeyInfo& info, FitParameter& f) {
   const std::vector<double> bounds = p.numbers("bounds", 2);
   f.lower = bounds[0];
   f.upper = bounds[1];
-  if (!(f.lower < f.upper)) throw b.error("bounds reversed or empty: lower must be < upper");
+  const std::string text = "[" + params::format_number(f.lower) + ", " + params::format_number(f.upper) + "]";
+  auto bounds_error = [&](const std::string& problem) { return ConfigError(b.file(), b.line(), b.path(), text, problem); };
+  if (!(f.lower < f.upper)) throw bounds_error("bounds reversed or empty: lower must be < upper");
   for (std::size_t i = 0; i < 2; ++i) {
     try {
       params::check_value(f.keys[0], bounds[i], info.type, *info.spec);
@@ -66,9 +69,9 @@ void read_continuous(const YamlNode& p, const KeyInfo& info, FitParameter& f) {
   const std::string scale = p.string_or("scale", "linear");
   if (scale != "linear" && scale != "log") throw p.at("scale").error("expected linear or log");
   f.log_scale = scale == "log";
-  if (f.log_scale && f.lower <= 0.0) throw b.error("a log scale needs lower > 0");
+  if (f.log_scale && f.lower <= 0.0) throw bounds_error("a log scale needs lower > 0");
   if (f.start[0] < f.lower || f.start[0] > f.upper)
-    throw b.error("the starting model's value " + params::format_number(f.start[0]) + " lies outside the bounds");
+    throw bounds_error("the starting model's value " + params::format_number(f.start[0]) + " lies outside the bounds");
 }
 
 FitParameter read_parameter(const YamlNode& p, const PlantValues& start) {

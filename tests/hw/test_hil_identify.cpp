@@ -3,12 +3,13 @@
 // under PID on it in real time, and `armbench identify` fits the nominal model to the run's
 // timeseries CSV. The identified values must recover the card's plant.
 //
-// Tolerance: 5 % on every parameter the report calls determined (the synthetic truth test's bound).
-// The real-time run differs from a simulation of the same plant by its wake-up jitter, the
-// execution time between read and write and the few milliseconds at 0 V between the card's
-// power-up and the first cycle (test_hil_case2.cpp): small against the inertia and resistance
-// effects. Measured when this test was added (machine loaded by other builds): J2 inertia +1.66 %,
-// J3 inertia -0.78 %, J3 resistance -0.06 %, all three determined.
+// Tolerance: 10 % on every parameter the report calls determined (the synthetic truth test, whose
+// recording is a simulation, holds 5 %). The real-time run differs from a simulation of the same
+// plant by its wake-up jitter, the execution time between read and write and the few milliseconds
+// at 0 V between the card's power-up and the first cycle (test_hil_case2.cpp), and those errors
+// enter the fit. Measured on this shared 2-core machine under a load average of 8-10 (period
+// jitter p99 1.9-5.0 ms on the 5 ms period), six runs: J2 inertia +0.7..+5.2 %, J3 inertia
+// -4.8..+1.1 %, J3 resistance -3.2..-0.06 %, all three determined every time; worst 5.2 %.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -109,7 +110,7 @@ TEST(HilIdentify, AModelFittedToARealTimeRunRecoversTheCardsPlant) {
                 100.0 * (result / want - 1.0), c[8].c_str());
     if (c[8] != "yes") continue;
     ++determined;
-    EXPECT_NEAR(result / want, 1.0, 0.05) << c[0] << "\n" << slurp(root / "identified/report.md");
+    EXPECT_NEAR(result / want, 1.0, 0.10) << c[0] << "\n" << slurp(root / "identified/report.md");
   }
   EXPECT_GE(determined, 2) << slurp(root / "identified/report.md");
 }

@@ -1,10 +1,10 @@
 #pragma once
-// Helpers of the identification tests: scratch directories, case files with absolute model
-// paths, a perturbed model file, a recorded run of it.
+// Helpers of the identification tests: those of the experiment tests (scratch directories, file
+// text), and case files whose actuator model can be swapped.
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "../experiment/test_support.hpp"
 
 #include "model/actuator_model.hpp"
 #include "model/actuator_schema.hpp"
@@ -12,31 +12,15 @@
 
 namespace armbench::identify::testing {
 
-inline std::filesystem::path source_dir() { return ARMBENCH_SOURCE_DIR; }
+using experiment::testing::read_text;
+using experiment::testing::scratch;
+using experiment::testing::source_dir;
+using experiment::testing::write_text;
 
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-inline std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::current_path() / ("scratch_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
+/// `s` with the first `from` replaced by `to` (throws when absent: a broken fixture).
 inline std::string replace_once(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  if (pos == std::string::npos) throw std::runtime_error("test fixture: '" + from + "' not found");
-  return s.replace(pos, from.size(), to);
+  experiment::testing::replace_once(s, from, to);
+  return s;
 }
 
 /// experiments/<name>.yaml with absolute model paths; `actuators` replaces the actuator file.
