@@ -13,9 +13,13 @@ std::string parameters_table(const ReportInputs& in) {
   for (std::size_t i = 0; i < in.spec->parameters.size(); ++i) {
     const FitParameter& p = in.spec->parameters[i];
     const SensitivityRow* row = row_of(in, i);
-    std::string bounds = "choices:";
-    for (const std::string& c : p.choice_names) bounds.append(" ").append(c);
-    if (!p.discrete()) bounds = "[" + fmt(p.lower) + ", " + fmt(p.upper) + "]";
+    std::string bounds;
+    if (p.discrete()) {
+      bounds = "choices:";
+      for (const std::string& c : p.choice_names) bounds.append(" ").append(c);
+    } else {
+      bounds.append("[").append(fmt(p.lower)).append(", ").append(fmt(p.upper)).append("]");
+    }
     s += "| " + p.name + " | " + keys_text(p) + (p.proportional ? " (proportional)" : "") + " | " +
          (p.discrete() ? "choice" : p.log_scale ? "log" : "linear") + " | " + bounds + " | " +
          value_text(p, in.start_values[i]) + " | " + value_text(p, in.best_values[i]) + " | " +

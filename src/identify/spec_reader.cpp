@@ -56,7 +56,8 @@ void read_continuous(const YamlNode& p, const KeyInfo& info, FitParameter& f) {
   const std::vector<double> bounds = p.numbers("bounds", 2);
   f.lower = bounds[0];
   f.upper = bounds[1];
-  const std::string text = "[" + params::format_number(f.lower) + ", " + params::format_number(f.upper) + "]";
+  std::string text = "[";
+  text.append(params::format_number(f.lower)).append(", ").append(params::format_number(f.upper)).append("]");
   auto bounds_error = [&](const std::string& problem) { return ConfigError(b.file(), b.line(), b.path(), text, problem); };
   if (!(f.lower < f.upper)) throw bounds_error("bounds reversed or empty: lower must be < upper");
   for (std::size_t i = 0; i < 2; ++i) {
