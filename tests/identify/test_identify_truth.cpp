@@ -112,3 +112,30 @@ identifiability: {relative_change: 0.05, min_increase: 1.0}
 }
 
 }  // namespace
+
+namespace {
+
+// A killed identification, run again with the same command, resumes from its checkpoint and ends
+// with the same files as a run that was never interrupted.
+TEST(IdentifyResume, AKilledRunResumesToTheSameResult) {
+  const auto dir = scratch("resume");
+  const std::string spec = (source_dir() / "experiments/identify/j3_drive.yaml").string();
+  ASSERT_EQ(run_cli("identify '" + spec + "' --quiet --out '" + (dir / "whole").string() + "'", dir), 0)
+      << read_text(dir / "stderr.txt");
+  // Start, wait for the first checkpoint (after the design batch), kill -9 this process by its id.
+  const std::string out = (dir / "killed").string();
+  const std::string script = "'" + std::string(ARMBENCH_EXE) + "' identify '" + spec + "' --quiet --out '" + out +
+                             "' & pid=$!; for i in $(seq 1 600); do [ -f '" + out +
+                             ".checkpoint' ] && break; sleep 0.05; done; kill -9 $pid; wait $pid; true";
+  write_text(dir / "kill.sh", script + "\n");
+  ASSERT_EQ(std::system(("sh '" + (dir / "kill.sh").string() + "' > /dev/null 2>&1").c_str()), 0);
+  ASSERT_TRUE(std::filesystem::exists(out + ".checkpoint")) << "no checkpoint was written";
+  ASSERT_FALSE(std::filesystem::exists(out)) << "a killed identification leaves no output directory";
+  ASSERT_EQ(run_cli("identify '" + spec + "' --out '" + out + "'", dir), 0) << read_text(dir / "stderr.txt");
+  EXPECT_NE(read_text(dir / "stderr.txt").find("resuming"), std::string::npos) << read_text(dir / "stderr.txt");
+  for (const char* f : {"model.actuators.yaml", "parameters.csv", "history.csv", "fit.csv", "sensitivity.csv",
+                        "combinations.csv", "fit_series_1.csv"})
+    EXPECT_EQ(read_text(dir / "killed" / f), read_text(dir / "whole" / f)) << f;
+}
+
+}  // namespace
