@@ -33,6 +33,24 @@ int find_experiment(const std::vector<Experiment>& list, const YamlNode& name_no
   throw name_node.error("no experiment of this name before this point");
 }
 
+// Where the controller's learned state comes from: an earlier experiment, a file, or nothing.
+void read_initial_state(const YamlNode& e, const std::vector<Experiment>& earlier, const std::filesystem::path& dir,
+                        Experiment& x) {
+  if (e.has("initial_state_from") && e.has("initial_state_file"))
+    throw e.at("initial_state_file").error("give initial_state_from or initial_state_file, not both");
+  if (e.has("initial_state_from")) {
+    x.chain_from = find_experiment(earlier, e.at("initial_state_from"));
+    if (earlier[x.chain_from].run.name != x.run.name)
+      throw e.at("initial_state_from").error("that experiment runs another controller (" +
+                                             earlier[x.chain_from].run.name + ")");
+  } else if (e.has("initial_state_file")) {
+    x.initial_state_file = spec_path(e.at("initial_state_file"), dir);
+  } else if (!x.config.initial_state_from.empty()) {
+    throw e.error("the case starts from a learned state (initial_state_from: " + x.config.initial_state_from +
+                  "): name the experiment it comes from (initial_state_from) or a file (initial_state_file)");
+  }
+}
+
 Experiment read_experiment(const YamlNode& e, const std::vector<Experiment>& earlier, const std::filesystem::path& dir) {
   e.only_keys({"name", "case", "controller", "cycles", "initial_state_from", "initial_state_file", "seed", "plant",
                "parameters"});
@@ -56,19 +74,7 @@ Experiment read_experiment(const YamlNode& e, const std::vector<Experiment>& ear
     experiment::apply_controller_yaml(e.at("parameters"), x.run.config);
     experiment::validate_controller_config(x.run.config, e.at("parameters"));
   }
-  if (e.has("initial_state_from") && e.has("initial_state_file"))
-    throw e.at("initial_state_file").error("give initial_state_from or initial_state_file, not both");
-  if (e.has("initial_state_from")) {
-    x.chain_from = find_experiment(earlier, e.at("initial_state_from"));
-    if (earlier[x.chain_from].run.name != x.run.name)
-      throw e.at("initial_state_from").error("that experiment runs another controller (" +
-                                             earlier[x.chain_from].run.name + ")");
-  } else if (e.has("initial_state_file")) {
-    x.initial_state_file = spec_path(e.at("initial_state_file"), dir);
-  } else if (!x.config.initial_state_from.empty()) {
-    throw e.error("the case starts from a learned state (initial_state_from: " + x.config.initial_state_from +
-                  "): name the experiment it comes from (initial_state_from) or a file (initial_state_file)");
-  }
+  read_initial_state(e, earlier, dir, x);
   x.robot = model::load_urdf(x.config.urdf.string());
   x.reference = experiment::make_reference(x.config, experiment::joint_limits_from_model(x.robot));
   return x;
