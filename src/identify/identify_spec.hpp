@@ -27,7 +27,7 @@
 //        channels: {J3_meas: 1.0, J2_err: 4.0}}      # residual sqrt(w / K) (ours(k) - recorded(k))
 //     - {kind: metric, experiment: c1, cycle: 5, channel: J3, metric: rms_error,
 //        value: 0.0215, weight: 1.0}                  # residual sqrt(w) ln(ours / value)
-//   optimizer: {seed: 1, threads: 0, design: 24, starts: 2, local: bobyqa,
+//   optimizer: {seed: 1, threads: 0, global: design, design: 24, starts: 2, local: bobyqa,
 //               local_evaluations: 80, step: 0.1, xtol: 1e-4}
 //   identifiability: {relative_change: 0.05, min_increase: 1.0e-6}
 // Output: IdentifySpec (the parsed experiments carry their case file; the recorded series are read).
@@ -95,7 +95,11 @@ struct Target {
 struct OptimizerSpec {
   std::uint64_t seed = 1;
   int threads = 0;            ///< 0: every core (std::thread::hardware_concurrency)
-  int design = 24;            ///< space-filling points per combination of choices (global phase)
+  /// The global phase: "design" (Latin hypercube, one parallel batch) or an NLopt global method,
+  /// "crs2" (controlled random search with local mutation) or "isres" (evolution strategy), each
+  /// sequential within a combination (the combinations run in parallel).
+  std::string global = "design";
+  int design = 24;            ///< global-phase evaluations per combination of choices
   int starts = 2;             ///< best design points refined locally, per combination
   std::string local = "bobyqa";  ///< NLopt: bobyqa, sbplx, neldermead, cobyla
   int local_evaluations = 80;    ///< per start

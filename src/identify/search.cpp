@@ -123,6 +123,50 @@ void run_local(const SearchProblem& p, const OptimizerSpec& o, Tracker& tracker,
   }
 }
 
+// NLopt's global methods draw from its own generator; it is seeded in the thread that runs the
+// task, right before, so each combination's run is the same whatever else runs beside it (NLopt
+// keeps that generator per thread: the thread-count test checks it).
+void run_global(const SearchProblem& p, const OptimizerSpec& o, Tracker& tracker, LocalTask& task) {
+  const std::size_t n = p.dimensions;
+  nlopt::opt opt(o.global == "isres" ? nlopt::GN_ISRES : nlopt::GN_CRS2_LM, static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(o.design);
+  LocalContext context{&p, &tracker, &task};
+  opt.set_min_objective(local_objective, &context);
+  nlopt::srand(o.seed + task.combination);
+  std::vector<double> x = task.x0;
+  double f = 0.0;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // as in run_local: the points evaluated so far stand
+  }
+}
+
+// The global phase: every combination's points in combination order (design: one parallel batch).
+std::vector<HistoryEntry> global_phase(const SearchProblem& p, const OptimizerSpec& o, int threads, Tracker& tracker,
+                                       std::size_t design) {
+  if (o.global != "design" && p.dimensions > 0) {
+    std::vector<LocalTask> tasks;
+    for (std::size_t c = 0; c < p.combinations; ++c) tasks.push_back({c, p.start_x, "global " + o.global, {}});
+    parallel_for(tasks.size(), threads, [&](std::size_t i) { run_global(p, o, tracker, tasks[i]); });
+    std::vector<HistoryEntry> all;
+    for (LocalTask& t : tasks) all.insert(all.end(), t.history.begin(), t.history.end());
+    return all;
+  }
+  std::vector<std::vector<double>> points = {p.start_x};
+  if (design > 1)
+    for (auto& x : latin_hypercube(design - 1, p.dimensions, o.seed)) points.push_back(std::move(x));
+  std::vector<HistoryEntry> batch(p.combinations * points.size());
+  parallel_for(batch.size(), threads, [&](std::size_t i) {
+    const std::size_t c = i / points.size();
+    const std::vector<double>& x = points[i % points.size()];
+    batch[i] = {c, "design", x, tracker.evaluate(p, c, x)};
+  });
+  return batch;
+}
+
 // The `starts` best distinct design points of one combination (ties: the earlier point).
 std::vector<std::vector<double>> best_points(const std::vector<HistoryEntry>& design, std::size_t combination,
                                              std::size_t starts) {
@@ -174,16 +218,8 @@ SearchResult search(const SearchProblem& p, const OptimizerSpec& o, int threads,
   const std::size_t planned = p.combinations * (design + starts * static_cast<std::size_t>(o.local_evaluations));
   Tracker tracker(planned, p.dimensions + 1, cache, progress);
 
-  // Global phase: one batch, the starting point first.
-  std::vector<std::vector<double>> points = {p.start_x};
-  if (design > 1)
-    for (auto& x : latin_hypercube(design - 1, p.dimensions, o.seed)) points.push_back(std::move(x));
-  std::vector<HistoryEntry> batch(p.combinations * points.size());
-  parallel_for(batch.size(), threads, [&](std::size_t i) {
-    const std::size_t c = i / points.size();
-    const std::vector<double>& x = points[i % points.size()];
-    batch[i] = {c, "design", x, tracker.evaluate(p, c, x)};
-  });
+  // Global phase: the starting point first.
+  std::vector<HistoryEntry> batch = global_phase(p, o, threads, tracker, design);
   cache.save();
   tracker.report(true);
 

@@ -4,7 +4,9 @@
 //
 //   global: the starting model's point plus design - 1 Latin-hypercube points in [0, 1]^n (seeded
 //           std::mt19937_64, the same points for every combination), evaluated as one parallel
-//           batch (a "generation"); checkpoint.
+//           batch (a "generation"); checkpoint. Or (global: crs2 | isres) NLopt's GN_CRS2_LM / GN_ISRES
+//           from the starting point with `design` evaluations (CRS2 first draws 10 (n + 1) points),
+//           one sequential run per combination, the combinations in parallel.
 //   local : from the `starts` best design points of each combination, a bounded derivative-free
 //           NLopt method (BOBYQA by default; Sbplx, Nelder-Mead, COBYLA), at most
 //           local_evaluations each; the (combination, start) runs are independent tasks on the

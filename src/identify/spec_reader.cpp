@@ -130,9 +130,12 @@ namespace {
 
 OptimizerSpec read_optimizer(const YamlNode& n) {
   OptimizerSpec o;
-  n.only_keys({"seed", "threads", "design", "starts", "local", "local_evaluations", "step", "xtol"});
+  n.only_keys({"seed", "threads", "global", "design", "starts", "local", "local_evaluations", "step", "xtol"});
   o.seed = static_cast<std::uint64_t>(n.integer_or("seed", 1));
   o.threads = static_cast<int>(n.integer_or("threads", 0));
+  o.global = n.string_or("global", o.global);
+  if (o.global != "design" && o.global != "crs2" && o.global != "isres")
+    throw n.at("global").error("expected design, crs2 or isres");
   o.design = static_cast<int>(n.integer_or("design", o.design));
   o.starts = static_cast<int>(n.integer_or("starts", o.starts));
   o.local = n.string_or("local", o.local);

@@ -15,7 +15,8 @@ using namespace armbench;
 using namespace armbench::identify::testing;
 
 // Case 1, PID, one cycle; the target: J3's RMS error 0.05 deg (a made-up published number).
-identify::IdentifySpec small_spec(const std::filesystem::path& dir, const std::string& parameters) {
+identify::IdentifySpec small_spec(const std::filesystem::path& dir, const std::string& parameters,
+                                  const std::string& optimizer = "{design: 4, starts: 1, local_evaluations: 6}") {
   write_text(dir / "case1.yaml", case_text("case1"));
   write_text(dir / "spec.yaml",
              "parameters:\n" + parameters +
@@ -23,7 +24,7 @@ identify::IdentifySpec small_spec(const std::filesystem::path& dir, const std::s
                  "  - {name: c1, case: case1.yaml, controller: pid, cycles: 1}\n"
                  "targets:\n"
                  "  - {kind: metric, experiment: c1, channel: J3, metric: rms_error, value: 0.05}\n"
-                 "optimizer: {design: 4, starts: 1, local_evaluations: 6}\n");
+                 "optimizer: " + optimizer + "\n");
   return identify::load_identify_spec(dir / "spec.yaml");
 }
 
@@ -82,6 +83,26 @@ TEST(IdentifySearch, SameResultOnOneAndTwoThreads) {
   }
   EXPECT_EQ(one.best_x, two.best_x);
   EXPECT_LT(one.best_objective, one.history.front().objective);  // it improved on the starting model
+}
+
+TEST(IdentifySearch, NloptGlobalPhaseIsTheSameOnOneAndTwoThreads) {
+  // Two combinations run their CRS2 side by side on two threads: NLopt's generator is seeded per
+  // task, so each run must be the one it is alone.
+  const auto dir = scratch("search_crs2");
+  const auto spec = small_spec(dir,
+                               std::string(kInertiaAndResistance) +
+                                   "  - {keys: [plant.actuators.J3.amplifier.mode], choices: [voltage, velocity]}\n",
+                               "{global: crs2, design: 34, starts: 1, local_evaluations: 4}");
+  identify::EvaluationCache c1(dir / "one.checkpoint", spec.text), c2(dir / "two.checkpoint", spec.text);
+  const auto one = run_search(spec, 1, c1);
+  const auto two = run_search(spec, 2, c2);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  for (std::size_t i = 0; i < one.history.size(); ++i) {
+    EXPECT_EQ(one.history[i].x, two.history[i].x) << i;
+    EXPECT_EQ(one.history[i].phase, two.history[i].phase) << i;
+  }
+  EXPECT_EQ(one.history.front().phase, "global crs2");
+  EXPECT_EQ(one.best_objective, two.best_objective);
 }
 
 TEST(IdentifySearch, ResumedFromTheCheckpointEndsAtTheSamePoint) {
