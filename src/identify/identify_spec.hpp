@@ -89,7 +89,6 @@ struct Target {
   bool rms = true;         ///< rms_error, else max_abs_error
   double value = 0.0, weight = 1.0;
   int line = 0;
-  std::string label() const;  ///< "c1 c1 J3 rms_error", "c1 c1 timeseries J3_meas,J2_err"
 };
 
 struct OptimizerSpec {

@@ -169,12 +169,4 @@ std::vector<Target> read_targets_block(const YamlNode& list, const std::vector<E
 
 }  // namespace spec_detail
 
-std::string Target::label() const {
-  std::string s = "target@" + std::to_string(line) + " cycle " + std::to_string(cycle) + " ";
-  if (kind == TargetKind::Metric) return s + metric_channel.name + (rms ? " rms_error" : " max_abs_error");
-  s += "timeseries";
-  for (std::size_t i = 0; i < channels.size(); ++i) s += (i ? "," : " ") + channels[i].first.name;
-  return s;
-}
-
 }  // namespace armbench::identify
