@@ -3,9 +3,6 @@
 #                        the checkpoint, determinism over thread counts (small budgets)
 #   test_identify_truth  synthetic truth: a perturbed model's `armbench run` series, identified
 #                        from the nominal model with `armbench identify` (labels: simulation)
-if(NOT TARGET armbench_identify OR NOT TARGET armbench)
-  return()
-endif()
 add_executable(test_identify test_identify_spec.cpp test_identify_search.cpp)
 target_link_libraries(test_identify PRIVATE armbench_identify GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_identify PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
