@@ -128,28 +128,36 @@ std::filesystem::path spec_path(const YamlNode& node, const std::filesystem::pat
 
 namespace {
 
+void check_optimizer_methods(const YamlNode& n, const OptimizerSpec& o) {
+  if (o.global != "design" && o.global != "crs2" && o.global != "isres")
+    throw n.at("global").error("expected design, crs2 or isres");
+  if (o.local != "bobyqa" && o.local != "sbplx" && o.local != "neldermead" && o.local != "cobyla")
+    throw n.at("local").error("expected bobyqa, sbplx, neldermead or cobyla");
+}
+
+void check_optimizer(const YamlNode& n, const OptimizerSpec& o) {
+  check_optimizer_methods(n, o);
+  if (o.threads < 0) throw n.at("threads").error("must be >= 0 (0: every core)");
+  if (o.design < 1) throw n.at("design").error("must be >= 1");
+  if (o.starts < 1 || o.starts > o.design) throw n.at("starts").error("must be in [1, design]");
+  if (o.local_evaluations < 0) throw n.at("local_evaluations").error("must be >= 0");
+  if (!(o.step > 0.0 && o.step <= 0.5)) throw n.at("step").error("must be in (0, 0.5]");
+  if (!(o.xtol > 0.0)) throw n.at("xtol").error("must be > 0");
+}
+
 OptimizerSpec read_optimizer(const YamlNode& n) {
   OptimizerSpec o;
   n.only_keys({"seed", "threads", "global", "design", "starts", "local", "local_evaluations", "step", "xtol"});
   o.seed = static_cast<std::uint64_t>(n.integer_or("seed", 1));
   o.threads = static_cast<int>(n.integer_or("threads", 0));
   o.global = n.string_or("global", o.global);
-  if (o.global != "design" && o.global != "crs2" && o.global != "isres")
-    throw n.at("global").error("expected design, crs2 or isres");
   o.design = static_cast<int>(n.integer_or("design", o.design));
   o.starts = static_cast<int>(n.integer_or("starts", o.starts));
   o.local = n.string_or("local", o.local);
   o.local_evaluations = static_cast<int>(n.integer_or("local_evaluations", o.local_evaluations));
   o.step = n.number_or("step", o.step);
   o.xtol = n.number_or("xtol", o.xtol);
-  if (o.threads < 0) throw n.at("threads").error("must be >= 0 (0: every core)");
-  if (o.design < 1) throw n.at("design").error("must be >= 1");
-  if (o.starts < 1 || o.starts > o.design) throw n.at("starts").error("must be in [1, design]");
-  if (o.local != "bobyqa" && o.local != "sbplx" && o.local != "neldermead" && o.local != "cobyla")
-    throw n.at("local").error("expected bobyqa, sbplx, neldermead or cobyla");
-  if (o.local_evaluations < 0) throw n.at("local_evaluations").error("must be >= 0");
-  if (!(o.step > 0.0 && o.step <= 0.5)) throw n.at("step").error("must be in (0, 0.5]");
-  if (!(o.xtol > 0.0)) throw n.at("xtol").error("must be > 0");
+  check_optimizer(n, o);
   return o;
 }
 

@@ -2,7 +2,9 @@
 // search is the same on 1 and 2 threads, and a resumed search ends where the first one did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "identify/evaluation_cache.hpp"
 #include "identify/evaluator.hpp"
@@ -70,18 +72,27 @@ TEST(IdentifyEvaluator, RejectedOrFailingCandidatesArePenalisedNotNaN) {
   }
 }
 
-TEST(IdentifySearch, SameResultOnOneAndTwoThreads) {
-  const auto dir = scratch("search_threads");
-  const auto spec = small_spec(dir, kInertiaAndResistance);
+// The same search on 1 and on 2 threads; every evaluated point, its phase and objective must agree.
+std::pair<identify::SearchResult, identify::SearchResult> search_on_one_and_two_threads(
+    const std::filesystem::path& dir, const identify::IdentifySpec& spec) {
   identify::EvaluationCache c1(dir / "one.checkpoint", spec.text), c2(dir / "two.checkpoint", spec.text);
-  const auto one = run_search(spec, 1, c1);
-  const auto two = run_search(spec, 2, c2);
-  ASSERT_EQ(one.history.size(), two.history.size());
-  for (std::size_t i = 0; i < one.history.size(); ++i) {
+  auto one = run_search(spec, 1, c1);
+  auto two = run_search(spec, 2, c2);
+  EXPECT_EQ(one.history.size(), two.history.size());
+  for (std::size_t i = 0; i < std::min(one.history.size(), two.history.size()); ++i) {
     EXPECT_EQ(one.history[i].x, two.history[i].x) << i;
+    EXPECT_EQ(one.history[i].phase, two.history[i].phase) << i;
     EXPECT_EQ(one.history[i].objective, two.history[i].objective) << i;
   }
   EXPECT_EQ(one.best_x, two.best_x);
+  EXPECT_EQ(one.best_objective, two.best_objective);
+  return {std::move(one), std::move(two)};
+}
+
+TEST(IdentifySearch, SameResultOnOneAndTwoThreads) {
+  const auto dir = scratch("search_threads");
+  const auto spec = small_spec(dir, kInertiaAndResistance);
+  const auto [one, two] = search_on_one_and_two_threads(dir, spec);
   EXPECT_LT(one.best_objective, one.history.front().objective);  // it improved on the starting model
 }
 
@@ -93,16 +104,8 @@ TEST(IdentifySearch, NloptGlobalPhaseIsTheSameOnOneAndTwoThreads) {
                                std::string(kInertiaAndResistance) +
                                    "  - {keys: [plant.actuators.J3.amplifier.mode], choices: [voltage, velocity]}\n",
                                "{global: crs2, design: 34, starts: 1, local_evaluations: 4}");
-  identify::EvaluationCache c1(dir / "one.checkpoint", spec.text), c2(dir / "two.checkpoint", spec.text);
-  const auto one = run_search(spec, 1, c1);
-  const auto two = run_search(spec, 2, c2);
-  ASSERT_EQ(one.history.size(), two.history.size());
-  for (std::size_t i = 0; i < one.history.size(); ++i) {
-    EXPECT_EQ(one.history[i].x, two.history[i].x) << i;
-    EXPECT_EQ(one.history[i].phase, two.history[i].phase) << i;
-  }
+  const auto [one, two] = search_on_one_and_two_threads(dir, spec);
   EXPECT_EQ(one.history.front().phase, "global crs2");
-  EXPECT_EQ(one.best_objective, two.best_objective);
 }
 
 TEST(IdentifySearch, ResumedFromTheCheckpointEndsAtTheSamePoint) {
