@@ -8,7 +8,7 @@ target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main ar
 target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
-add_executable(test_experiment_sim test_simulation.cpp)
+add_executable(test_experiment_sim test_simulation.cpp test_readings.cpp)
 target_link_libraries(test_experiment_sim PRIVATE armbench_experiment GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment_sim PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                        ARMBENCH_EXE="$<TARGET_FILE:armbench>")
