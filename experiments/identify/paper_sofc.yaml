@@ -1,17 +1,46 @@
-# Identification of the drive trains against the paper's published SOFC results (issue 11 runs it;
-# no identified model is committed for it yet). Targets: the SOFC max and RMS errors of the paper's
-# Table 3 (Case 1 after five learning cycles) and of Cases 2 and 3, which start from the state Case 1
-# learned, exactly as `armbench reproduce` chains them. The published values are the ones
+# Identification of the drive trains against the paper's published SOFC results (issue 11 items 3-4;
+# the identified model is models/rvm1_slide.identified.actuators.yaml, its report
+# models/identification/). Targets: the SOFC max and RMS errors of the paper's Table 3 (Case 1
+# after five learning cycles) and of Cases 2 and 3, which start from the state Case 1 learned,
+# exactly as `armbench reproduce` chains them. The published values are the ones
 # src/experiment/paper_comparison.cpp carries (paper_results()). Residual per target: ln(ours / paper).
-# Parameter bounds: the documented ranges of models/README.md section 3 where there is one (rotor
-# inertia: the Pittman range 1.1e-5..2.1e-5 kg m^2, the slide adding its ball screw 6.6e-5; kt the
-# Pittman range 0.033..0.053 N m/A with kb tied to it), else the estimate +-50 %.
+# No SFRBFNC number enters: SFRBFNC is held out and predicted on the identified model.
+# Parameter bounds: models/README.md section 3, "Identification bounds" (each bound's source or
+# "estimate" with its reasoning), fixed before the fit was run.
 # Run: build/release/armbench identify experiments/identify/paper_sofc.yaml --out /tmp/paper_sofc
 parameters:
-  - name: amplifier mode (every joint)
+  # The amplifier mode: one tied choice for the four 30 W class drives (one amplifier type for one
+  # motor type), a separate one for the 11 W wrist drive. Current mode is left out (budget: every
+  # choice multiplies the search; the lead's velocity-mode prototype and the nominal voltage mode
+  # are the two candidates with evidence).
+  - name: amplifier mode (J1-J4)
     keys: [plant.actuators.J1.amplifier.mode, plant.actuators.J2.amplifier.mode, plant.actuators.J3.amplifier.mode,
-           plant.actuators.J4.amplifier.mode, plant.actuators.J5.amplifier.mode]
-    choices: [voltage, current, velocity]
+           plant.actuators.J4.amplifier.mode]
+    choices: [voltage, velocity]
+  - name: amplifier mode (J5)
+    keys: [plant.actuators.J5.amplifier.mode]
+    choices: [voltage, velocity]
+  # Velocity-loop gain G / kb per joint (used in velocity mode only): 5..100, see models/README.md.
+  - name: J1 velocity-loop gain
+    keys: [plant.actuators.J1.amplifier.velocity_gain]
+    bounds: [5.0, 100.0]
+    scale: log
+  - name: J2 velocity-loop gain
+    keys: [plant.actuators.J2.amplifier.velocity_gain]
+    bounds: [5.0, 100.0]
+    scale: log
+  - name: J3 velocity-loop gain
+    keys: [plant.actuators.J3.amplifier.velocity_gain]
+    bounds: [5.0, 100.0]
+    scale: log
+  - name: J4 velocity-loop gain
+    keys: [plant.actuators.J4.amplifier.velocity_gain]
+    bounds: [5.0, 100.0]
+    scale: log
+  - name: J5 velocity-loop gain
+    keys: [plant.actuators.J5.amplifier.velocity_gain]
+    bounds: [5.0, 100.0]
+    scale: log
   - name: J1 rotor + screw inertia
     keys: [plant.actuators.J1.motor.rotor_inertia]
     bounds: [7.7e-5, 8.7e-5]
@@ -40,6 +69,18 @@ parameters:
     keys: [plant.actuators.J1.amplifier.current_limit]
     bounds: [2.0, 20.0]
     scale: log
+  - name: slide screw lead
+    keys: [plant.actuators.J1.transmission.screw_lead]
+    bounds: [0.005, 0.020]
+    scale: log
+  - name: J2-J4 backlash (J4 ratio kept)
+    keys: [plant.actuators.J2.transmission.backlash, plant.actuators.J3.transmission.backlash,
+           plant.actuators.J4.transmission.backlash]
+    tie: proportional
+    bounds: [0.0, 1.05e-3]
+  - name: J5 backlash
+    keys: [plant.actuators.J5.transmission.backlash]
+    bounds: [0.0, 1.75e-3]
   - name: motor friction level (J1-J4, breakaway tied)
     keys: [plant.actuators.J1.friction.motor.coulomb, plant.actuators.J1.friction.motor.breakaway,
            plant.actuators.J2.friction.motor.coulomb, plant.actuators.J2.friction.motor.breakaway,
@@ -68,7 +109,9 @@ targets:
   - {kind: metric, experiment: case3_sofc, channel: Y, metric: rms_error, value: 0.0525}
   - {kind: metric, experiment: case3_sofc, channel: Z, metric: max_abs_error, value: 1.2507}
   - {kind: metric, experiment: case3_sofc, channel: Z, metric: rms_error, value: 0.1680}
-optimizer: {seed: 1, design: 24, starts: 2, local: bobyqa, local_evaluations: 150}
+# Budget (2 cores shared with other work, ~0.4 s CPU per evaluation): 4 mode combinations x
+# (12 design points + 90 BOBYQA evaluations from the best one), then 2n sensitivity evaluations.
+optimizer: {seed: 1, design: 12, starts: 1, local: bobyqa, local_evaluations: 90}
 # A 5 % parameter change counts as determined when, the others re-fitted, it moves the log
 # residuals by 3 % RMS over the 16 targets (sum of squares 16 x 0.03^2 = 0.0144).
 identifiability: {relative_change: 0.05, min_increase: 0.0144}
