@@ -81,7 +81,7 @@ parameters:
   - name: J5 backlash
     keys: [plant.actuators.J5.transmission.backlash]
     bounds: [0.0, 1.75e-3]
-  - name: motor friction level (J1-J4, breakaway tied)
+  - name: motor friction level (J1-J4; breakaway tied)
     keys: [plant.actuators.J1.friction.motor.coulomb, plant.actuators.J1.friction.motor.breakaway,
            plant.actuators.J2.friction.motor.coulomb, plant.actuators.J2.friction.motor.breakaway,
            plant.actuators.J3.friction.motor.coulomb, plant.actuators.J3.friction.motor.breakaway,
@@ -110,8 +110,8 @@ targets:
   - {kind: metric, experiment: case3_sofc, channel: Z, metric: max_abs_error, value: 1.2507}
   - {kind: metric, experiment: case3_sofc, channel: Z, metric: rms_error, value: 0.1680}
 # Budget (2 cores shared with other work, ~0.4 s CPU per evaluation): 4 mode combinations x
-# (12 design points + 90 BOBYQA evaluations from the best one), then 2n sensitivity evaluations.
-optimizer: {seed: 1, design: 12, starts: 1, local: bobyqa, local_evaluations: 90}
+# (12 design points + 220 BOBYQA evaluations from the best one), then 2n sensitivity evaluations.
+optimizer: {seed: 1, design: 12, starts: 1, local: bobyqa, local_evaluations: 220}
 # A 5 % parameter change counts as determined when, the others re-fitted, it moves the log
 # residuals by 3 % RMS over the 16 targets (sum of squares 16 x 0.03^2 = 0.0144).
 identifiability: {relative_change: 0.05, min_increase: 0.0144}
