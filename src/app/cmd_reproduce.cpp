@@ -19,7 +19,7 @@ namespace {
 using namespace armbench;
 
 struct ReproduceArgs {
-  std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds;
+  std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds, actuators;
   double margin = 1.5, floor = 1e-3;
   bool quiet = false, no_render = false;
   int jobs = 2;
@@ -81,6 +81,10 @@ int run_reproduce(const ReproduceArgs& a) {
   o.quiet = a.quiet;
   o.jobs = a.jobs;
   o.command_line = "armbench reproduce --out " + a.out;
+  if (!a.actuators.empty()) {
+    o.actuators = a.actuators;
+    o.command_line += " --actuators " + a.actuators;
+  }
   const experiment::ReproduceResult r = experiment::run_reproduction(o);
   print_summary(r, a.jobs);
   const int render_status = a.no_render ? 0 : render_cases(r, a);
@@ -97,6 +101,9 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   cmd->add_option("--out", a->out, "results directory (default results)");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
   cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--actuators", a->actuators,
+                  "drive-train model for every case instead of the cases' model.actuators, e.g. "
+                  "models/rvm1_slide.identified.actuators.yaml");
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", a->no_render, "skip the stills / frames / video");
   cmd->add_option("--check-thresholds", a->check_thresholds,

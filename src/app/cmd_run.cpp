@@ -17,7 +17,7 @@ namespace {
 using namespace armbench;
 
 struct RunArgs {
-  std::string case_file, out, controllers, initial_state, check_thresholds;
+  std::string case_file, out, controllers, initial_state, check_thresholds, actuators;
   int cycles = 0;
   long long seed = -1;
   bool quiet = false, no_render = false;
@@ -34,6 +34,7 @@ std::function<int()> setup_run(CLI::App& root) {
   cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "override the case's seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--actuators", args->actuators, "drive-train model instead of the case's model.actuators");
   cmd->add_option("--initial-state", args->initial_state,
                   "directory with learned_<controller>.txt (overrides initial_state_from)");
   cmd->add_option("--check-thresholds", args->check_thresholds,
@@ -48,6 +49,7 @@ std::function<int()> setup_run(CLI::App& root) {
     if (args->cycles > 0) o.cycles = args->cycles;
     if (args->seed >= 0) o.seed = static_cast<std::uint64_t>(args->seed);
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
+    if (!args->actuators.empty()) o.actuators = args->actuators;
     o.quiet = args->quiet;
     o.jobs = args->jobs;
     o.command_line = "armbench run " + args->case_file + " --out " + args->out;

@@ -103,6 +103,7 @@ std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::p
 void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) {
   p.cfg = load_case(case_yaml);
   if (opt.seed) p.cfg.seed = *opt.seed;
+  if (opt.actuators) p.cfg.actuators = *opt.actuators;
   p.selected = select_controllers(p.cfg, case_yaml, opt);
   p.robot = model::load_urdf(p.cfg.urdf.string());
   p.actuators = model::load_actuators(p.cfg.actuators.string());

@@ -30,6 +30,7 @@ struct RunOptions {
   std::optional<int> cycles;                               ///< override: run exactly N cycles (no long run)
   std::optional<std::uint64_t> seed;                       ///< override of the case's seed
   std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
+  std::optional<std::filesystem::path> actuators;          ///< override of the case's model.actuators
   bool quiet = false;
   int jobs = 2;
   std::string command_line;

@@ -8,6 +8,7 @@
 //          <out>/claims.csv, the generated section of <out>/README.md. Each case directory is
 //          replaced atomically; files others put in <out> (figures, stills) are left alone.
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "experiment/case_runner.hpp"
@@ -18,6 +19,7 @@ namespace armbench::experiment {
 struct ReproduceOptions {
   std::filesystem::path experiments_dir;
   std::filesystem::path out;
+  std::optional<std::filesystem::path> actuators;  ///< drive-train model for every case (default: the cases')
   bool quiet = false;
   int jobs = 2;
   std::string command_line;
