@@ -27,3 +27,11 @@ add_test(NAME cli_identify_rejects_a_bad_spec
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_spec_out)
 set_tests_properties(cli_identify_rejects_a_bad_spec PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_bounds.yaml:3: field 'parameters\\[0\\]\\.bounds'.*reversed.*EXIT_2.*NOTHING_WRITTEN")
+
+# The identified model (issue 11): loads, holds, stays finite; a small re-identification from the
+# committed spec lands within 10 % of the committed objective (labels: simulation).
+add_executable(test_identified_model test_identified_model.cpp)
+target_link_libraries(test_identified_model PRIVATE armbench_identify armbench_plant GTest::gtest_main armbench_warnings)
+target_compile_definitions(test_identified_model PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_identified_model WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PROPERTIES LABELS "simulation" TIMEOUT 900 DISCOVERY_TIMEOUT 60)
