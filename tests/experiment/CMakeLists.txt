@@ -16,11 +16,13 @@ add_dependencies(test_experiment_sim armbench)
 gtest_discover_tests(test_experiment_sim WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      PROPERTIES LABELS "simulation" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
-# One reproduction shared by the gate and the claim tests.
+# One reproduction shared by the gate and the claim tests, on the identified model the thresholds
+# follow (results/, as ./scripts/reproduce makes it).
 set(ARMBENCH_REGRESSION_DIR ${CMAKE_BINARY_DIR}/regression)
 add_test(NAME experiment.reproduce
          COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR}
-                 --experiments ${PROJECT_SOURCE_DIR}/experiments --quiet --no-render)
+                 --experiments ${PROJECT_SOURCE_DIR}/experiments
+                 --actuators ${PROJECT_SOURCE_DIR}/models/rvm1_slide.identified.actuators.yaml --quiet --no-render)
 set_tests_properties(experiment.reproduce PROPERTIES FIXTURES_SETUP armbench_reproduction
                      LABELS "regression" TIMEOUT 600)
 add_executable(test_experiment_regression test_regression.cpp)

@@ -136,7 +136,8 @@ TEST(RegressionGate, BitesOnADegradedController) {
   // SOFC with learning switched off (gamma = 0: the rule table stays empty) and a PID with a tenth
   // of its gains, run as Case 1 and checked against the committed bounds of the honest controllers.
   const auto dir = scratch("degraded");
-  std::string t = case_text("case1");
+  // On the identified model, whose runs the thresholds were written from.
+  std::string t = case_text("case1", "rvm1_slide.identified.actuators.yaml");
   replace_once(t, "sofc: {cycles: 5, long_run_cycles: 10}", "sofc: {cycles: 5, parameters: {sofc: {gamma: 0.0}}}");
   replace_once(t, "  pid: {}", "  pid: {parameters: {pid: {kp: 0.2, ki: 0.4, kd: 0.002}}}");
   write_text(dir / "case1.yaml", t);

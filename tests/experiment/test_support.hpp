@@ -40,12 +40,13 @@ inline std::filesystem::path scratch(const std::string& name) {
   return d;
 }
 
-/// experiments/<name>.yaml with the model paths made absolute (so the copy can live anywhere).
-inline std::string case_text(const std::string& name) {
+/// experiments/<name>.yaml with the model paths made absolute (so the copy can live anywhere);
+/// `actuators` names another file of models/ (e.g. the identified model the thresholds follow).
+inline std::string case_text(const std::string& name, const std::string& actuators = "rvm1_slide.actuators.yaml") {
   std::string t = read_text(source_dir() / "experiments" / (name + ".yaml"));
   const std::string models = (source_dir() / "models").string();
   replace_once(t, "../models/rvm1_slide.urdf", models + "/rvm1_slide.urdf");
-  replace_once(t, "../models/rvm1_slide.actuators.yaml", models + "/rvm1_slide.actuators.yaml");
+  replace_once(t, "../models/rvm1_slide.actuators.yaml", models + "/" + actuators);
   return t;
 }
 
