@@ -63,17 +63,26 @@ void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, doub
     const double* wi = w + i * n_;
     for (std::size_t j = 0; j < n_; ++j) O[j] += wi[j] * hi;  // O_j = sum_i w_ij h_i, eq. 3
   }
+  output_layer(O, u_out);
+}
+
+void RbfNetwork::output_layer(const double* O, double* u_out) const noexcept {
+  if (params_.output_layer == RbfnOutputLayer::Linear) {
+    for (std::size_t j = 0; j < n_; ++j) u_out[j] = O[j];  // eq. 3's linear output neurons
+    return;
+  }
   const double U = params_.output_bound;
-  for (std::size_t j = 0; j < n_; ++j) u_out[j] = U * std::tanh(O[j] / U);  // bounded output layer
+  for (std::size_t j = 0; j < n_; ++j) u_out[j] = U * std::tanh(O[j] / U);  // the nonlinear transformation layer
 }
 
 std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept {
   for (std::size_t k = 0; k < m_; ++k) x_[static_cast<Eigen::Index>(k)] = x[k];
   forward(learned_.theta.data(), h_.data(), d2_.data(), O_.data(), u_.data());
   const double U = params_.output_bound;
+  const bool linear = params_.output_layer == RbfnOutputLayer::Linear;
   for (std::size_t j = 0; j < n_; ++j) {
     const double t = u_[static_cast<Eigen::Index>(j)] / U;
-    slope_[static_cast<Eigen::Index>(j)] = 1.0 - t * t;  // du/dO of U tanh(O / U)
+    slope_[static_cast<Eigen::Index>(j)] = linear ? 1.0 : 1.0 - t * t;  // du/dO of U tanh(O / U), or 1
   }
   return output();
 }
@@ -81,23 +90,29 @@ std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept
 void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
   const double* w = learned_.theta.data();
   const double* sigma = w + s_ * n_ + s_ * m_;
-  const auto n = static_cast<Eigen::Index>(n_);
-  A.setZero(n, n);
+  // Accumulated in a plain array (the lower triangle, row-major): the sum runs over every neuron
+  // for n (n + 1) / 2 entries, and Eigen's dynamic-size element access costs more than the FMA.
+  double lower[kMaxNetworkOutputs * kMaxNetworkOutputs] = {};
   double hh = 0.0;
+  const bool all = params_.train == RbfnTrain::All;  // weights only: G has no centre/width columns
   for (std::size_t i = 0; i < s_; ++i) {
     const double hi = h_[static_cast<Eigen::Index>(i)];
     const double d2 = d2_[static_cast<Eigen::Index>(i)];
     const double s2 = sigma[i] * sigma[i];
     hh += hi * hi;
+    if (!all) continue;
     const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
     const double* wi = w + i * n_;
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index k = 0; k <= j; ++k) A(j, k) += wi[j] * wi[k] * ci;
+    for (std::size_t j = 0; j < n_; ++j)
+      for (std::size_t k = 0; k <= j; ++k) lower[j * kMaxNetworkOutputs + k] += wi[j] * wi[k] * ci;
   }
+  const auto n = static_cast<Eigen::Index>(n_);
+  A.resize(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    A(j, j) += hh;
+    double* row = lower + j * kMaxNetworkOutputs;
+    row[j] += hh;
     for (Eigen::Index k = 0; k <= j; ++k) {
-      A(j, k) *= gain * gain * slope_[j] * slope_[k];
+      A(j, k) = row[k] * (gain * gain * slope_[j] * slope_[k]);
       A(k, j) = A(j, k);
     }
   }
@@ -131,22 +146,63 @@ void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) c
 }
 
 bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
-  apply_transpose(gain, y.data(), candidate_.data());
-  const Eigen::VectorXd& theta = learned_.theta;
-  const auto P = theta.size();
-  const auto width_begin = static_cast<Eigen::Index>(s_ * n_ + s_ * m_);
+  // candidate = theta + G^T y (eqs. 11-13) in one pass: the structured product of apply_transpose
+  // (eqs. 7-9) added as it is formed, with the same operations in the same order.
+  const double* w = learned_.theta.data();
+  const double* z = w + s_ * n_;
+  const double* sigma = z + s_ * m_;
+  double* cw = candidate_.data();
+  double* cz = cw + s_ * n_;
+  double* csigma = cz + s_ * m_;
+  double sy[kMaxNetworkOutputs];
+  for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
+  const bool all = params_.train == RbfnTrain::All;  // reading R8 "weights": centres and widths kept
+  const double* x = x_.data();
   bool finite = true;
-  for (Eigen::Index k = 0; k < P; ++k) {
-    double v = theta[k] + candidate_[k];                       // eqs. 11-13
-    if (k >= width_begin) v = std::max(v, params_.min_width);  // widths stay positive
-    finite = finite && std::isfinite(v);
-    candidate_[k] = v;
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    const double* wi = w + i * n_;
+    double gi = 0.0;
+    for (std::size_t j = 0; j < n_; ++j) {
+      const double v = wi[j] + sy[j] * hi;  // eq. 7 + eq. 11
+      finite = finite && std::isfinite(v);
+      cw[i * n_ + j] = v;
+      gi += wi[j] * sy[j];
+    }
+    const double* zi = z + i * m_;
+    if (!all) {
+      for (std::size_t k = 0; k < m_; ++k) cz[i * m_ + k] = zi[k];
+      csigma[i] = sigma[i];
+      continue;
+    }
+    const double a = gi * hi / (sigma[i] * sigma[i]);
+    for (std::size_t k = 0; k < m_; ++k) {
+      const double v = zi[k] + a * (x[k] - zi[k]);  // eq. 8 + eq. 12
+      finite = finite && std::isfinite(v);
+      cz[i * m_ + k] = v;
+    }
+    const double v = std::max(sigma[i] + a * d2_[static_cast<Eigen::Index>(i)] / sigma[i], params_.min_width);
+    finite = finite && std::isfinite(v);  // eq. 9 + eq. 13, widths kept >= min_width
+    csigma[i] = v;
   }
   return finite;
 }
 
 bool RbfNetwork::evaluate_candidate(std::span<double> u_candidate) const noexcept {
-  forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
+  if (params_.train == RbfnTrain::Weights) {
+    // Centres and widths are those of the last evaluate(), so are the Gaussians h_i: only
+    // O_j = sum_i w_ij h_i is recomputed (the same sums in the same order as forward()).
+    double* O = O_c_.data();
+    const double* w = candidate_.data();
+    for (std::size_t j = 0; j < n_; ++j) O[j] = 0.0;
+    for (std::size_t i = 0; i < s_; ++i) {
+      const double hi = h_[static_cast<Eigen::Index>(i)];
+      for (std::size_t j = 0; j < n_; ++j) O[j] += w[i * n_ + j] * hi;
+    }
+    output_layer(O, u_candidate.data());
+  } else {
+    forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
+  }
   for (std::size_t j = 0; j < n_; ++j)
     if (!std::isfinite(u_candidate[j])) return false;
   return true;
