@@ -6,6 +6,7 @@ add_executable(armbench
   main.cpp
   case_pictures.cpp
   cmd_fk.cpp
+  cmd_identify.cpp
   cmd_ik.cpp
   cmd_model.cpp
   cmd_params.cpp

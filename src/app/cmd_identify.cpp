@@ -2,11 +2,9 @@
 // published metrics (src/identify). `--throughput N` instead measures evaluations per second on
 // 1 and on 2 threads, side by side.
 #include <iostream>
+#include <memory>
 
 #include "app/command_registry.hpp"
-
-#ifdef ARMBENCH_HAVE_IDENTIFY
-#include <memory>
 
 #include "identify/identification.hpp"
 #include "identify/report.hpp"
@@ -61,7 +59,8 @@ std::function<int()> setup_identify(CLI::App& root) {
   };
 }
 
-const bool registered = armbench::app::register_command("identify", setup_identify);
-
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_identify_command(CLI::App& root) { return setup_identify(root); }
+}  // namespace armbench::app

@@ -11,6 +11,7 @@ namespace armbench::app {
 std::vector<CommandEntry> all_commands() {
   return {
       {"fk", add_fk_command},
+      {"identify", add_identify_command},
       {"ik", add_ik_command},
       {"model", add_model_command},
       {"params", add_params_command},

@@ -40,9 +40,12 @@ std::string start_pose(const fs::path& csv) {
   std::getline(in, first);
   const auto h = csv_line(header), v = csv_line(first);
   std::string pose = "[";
-  for (int j = 1; j <= 6; ++j)
+  for (int j = 1; j <= 6; ++j) {
+    std::string column = "J";
+    column.append(std::to_string(j)).append("_ref");
     for (std::size_t c = 0; c < h.size(); ++c)
-      if (h[c] == "J" + std::to_string(j) + "_ref") pose += (j > 1 ? ", " : "") + v[c];
+      if (h[c] == column) pose.append(j > 1 ? ", " : "").append(v[c]);
+  }
   return pose + "]";
 }
 

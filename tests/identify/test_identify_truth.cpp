@@ -124,9 +124,10 @@ TEST(IdentifyResume, AKilledRunResumesToTheSameResult) {
       << read_text(dir / "stderr.txt");
   // Start, wait for the first checkpoint (after the design batch), kill -9 this process by its id.
   const std::string out = (dir / "killed").string();
-  const std::string script = "'" + std::string(ARMBENCH_EXE) + "' identify '" + spec + "' --quiet --out '" + out +
-                             "' & pid=$!; for i in $(seq 1 600); do [ -f '" + out +
-                             ".checkpoint' ] && break; sleep 0.05; done; kill -9 $pid; wait $pid; true";
+  std::string script = "'";
+  script.append(ARMBENCH_EXE).append("' identify '").append(spec).append("' --quiet --out '").append(out);
+  script.append("' & pid=$!; for i in $(seq 1 600); do [ -f '").append(out);
+  script.append(".checkpoint' ] && break; sleep 0.05; done; kill -9 $pid; wait $pid; true");
   write_text(dir / "kill.sh", script + "\n");
   ASSERT_EQ(std::system(("sh '" + (dir / "kill.sh").string() + "' > /dev/null 2>&1").c_str()), 0);
   ASSERT_TRUE(std::filesystem::exists(out + ".checkpoint")) << "no checkpoint was written";
