@@ -93,11 +93,16 @@ TEST(IdentifiedModel, SmallReIdentificationLandsWithinTenPercentOfTheCommittedOb
   for (const char* c : {"case1", "case2", "case3"}) {
     const std::string name = std::string(c) + ".yaml";
     write_text(dir / name, identify::testing::case_text(c));
-    spec = replace_once(spec, "case: ../" + name, "case: " + (dir / name).string());
+    std::string from = "case: ../", to = "case: ";
+    from.append(name);
+    to.append((dir / name).string());
+    spec = replace_once(spec, from, to);
   }
   spec = std::regex_replace(spec, std::regex(R"(optimizer: \{[^}]*\})"),
                             "optimizer: {seed: 1, design: 1, starts: 1, local: bobyqa, local_evaluations: 2}");
-  spec = "model: {actuators: " + identified_file().string() + "}\n" + spec;
+  std::string with_model = "model: {actuators: ";  // built by append: no -Wrestrict false positive
+  with_model.append(identified_file().string()).append("}\n").append(spec);
+  spec = with_model;
   write_text(dir / "spec.yaml", spec);
   identify::IdentifyOptions o;
   o.spec = dir / "spec.yaml";
