@@ -10,6 +10,7 @@ add_executable(armbench
   cmd_ik.cpp
   cmd_model.cpp
   cmd_params.cpp
+  cmd_readings.cpp
   cmd_reproduce.cpp
   cmd_run.cpp)
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)

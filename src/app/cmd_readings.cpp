@@ -39,6 +39,8 @@ std::function<int()> setup_readings(CLI::App& root) {
   };
 }
 
-const bool registered = armbench::app::register_command("readings", setup_readings);
-
 }  // namespace
+
+namespace armbench::app {
+std::function<int()> add_readings_command(CLI::App& root) { return setup_readings(root); }
+}  // namespace armbench::app

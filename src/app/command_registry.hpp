@@ -33,6 +33,7 @@ std::function<int()> add_identify_command(CLI::App& root);
 std::function<int()> add_ik_command(CLI::App& root);
 std::function<int()> add_model_command(CLI::App& root);
 std::function<int()> add_params_command(CLI::App& root);
+std::function<int()> add_readings_command(CLI::App& root);
 std::function<int()> add_render_command(CLI::App& root);  ///< only in a build with the renderer
 std::function<int()> add_reproduce_command(CLI::App& root);
 std::function<int()> add_run_command(CLI::App& root);

@@ -15,6 +15,7 @@ std::vector<CommandEntry> all_commands() {
       {"ik", add_ik_command},
       {"model", add_model_command},
       {"params", add_params_command},
+      {"readings", add_readings_command},
 #ifdef ARMBENCH_HAVE_RENDER
       {"render", add_render_command},
 #endif

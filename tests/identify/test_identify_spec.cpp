@@ -129,7 +129,7 @@ TEST(IdentifySpec, CommittedExampleSpecsLoad) {
   EXPECT_EQ(paper.experiments[2].chain_from, 0);
   EXPECT_EQ(paper.targets.size(), 16u);
   EXPECT_EQ(paper.targets[0].cycle, 5);
-  EXPECT_EQ(identify::ParameterSpace(paper.parameters).combinations(), 3u);
+  EXPECT_EQ(identify::ParameterSpace(paper.parameters).combinations(), 4u);  // J1-J4 mode x J5 mode
 }
 
 }  // namespace
