@@ -31,6 +31,18 @@ std::optional<std::pair<bool, std::size_t>> parse_stem(const std::string& stem) 
   return std::nullopt;
 }
 
+// A column of a run's time series carries its unit ("J3_meas_deg", "J2_u_V", "X_err_mm",
+// experiment/results_format.hpp); the channel a spec names is the column without it ("J3_meas").
+// Recordings written before the units were added ("J3_meas") read unchanged.
+std::string channel_key(const std::string& column) {
+  for (const char* unit : {"_mm", "_deg", "_V"}) {
+    const std::string u(unit);
+    if (column.size() > u.size() && column.compare(column.size() - u.size(), u.size(), u) == 0)
+      return column.substr(0, column.size() - u.size());
+  }
+  return column;
+}
+
 }  // namespace
 
 std::optional<Channel> parse_channel(const std::string& name, bool metric) {
@@ -58,8 +70,9 @@ RecordedSeries read_recorded_series(const std::filesystem::path& file) {
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(file.string(), 1, "", "", "empty file (expected a header)");
   const std::vector<std::string> header = split(line);
-  if (header.empty() || header[0] != "t")
-    throw ConfigError(file.string(), 1, "t", header.empty() ? "" : header[0], "the first column must be t");
+  if (header.empty() || (header[0] != "t_s" && header[0] != "t"))
+    throw ConfigError(file.string(), 1, "t_s", header.empty() ? "" : header[0],
+                      "the first column must be the time t_s");
   RecordedSeries out;
   std::vector<std::vector<double>> cols(header.size());
   int line_no = 1;
@@ -78,9 +91,9 @@ RecordedSeries read_recorded_series(const std::filesystem::path& file) {
       cols[c].push_back(v);
     }
   }
-  if (cols[0].empty()) throw ConfigError(file.string(), 2, "t", "", "no samples");
+  if (cols[0].empty()) throw ConfigError(file.string(), 2, header[0], "", "no samples");
   out.t = std::move(cols[0]);
-  for (std::size_t c = 1; c < header.size(); ++c) out.columns[header[c]] = std::move(cols[c]);
+  for (std::size_t c = 1; c < header.size(); ++c) out.columns[channel_key(header[c])] = std::move(cols[c]);
   return out;
 }
 

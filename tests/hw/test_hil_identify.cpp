@@ -42,7 +42,7 @@ std::string start_pose(const fs::path& csv) {
   std::string pose = "[";
   for (int j = 1; j <= 6; ++j) {
     std::string column = "J";
-    column.append(std::to_string(j)).append("_ref");
+    column.append(std::to_string(j)).append(j == 1 ? "_ref_mm" : "_ref_deg");  // results_format.hpp: units in the names
     for (std::size_t c = 0; c < h.size(); ++c)
       if (h[c] == column) pose.append(j > 1 ? ", " : "").append(v[c]);
   }

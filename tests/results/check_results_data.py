@@ -109,7 +109,9 @@ def main(argv):
                 continue
             path = os.path.join(dirpath, name)
             rel = os.path.relpath(path, results)
-            match = [h for h in secs if any(fnmatch.fnmatch(rel, p) for p in patterns(h))]
+            # nominal_model/ holds the same files for the nominal model (DATA.md says so).
+            doc_rel = rel[len("nominal_model/"):] if rel.startswith("nominal_model/") else rel
+            match = [h for h in secs if any(fnmatch.fnmatch(doc_rel, p) for p in patterns(h))]
             if not match:
                 findings.append("%s: no section of DATA.md documents this file" % rel)
                 continue
