@@ -5,7 +5,10 @@
 //                   [--frames all|none|T1,T2,...] [--size WxH] [--model models/rvm1_slide.urdf]
 //
 // Inputs : the case directory (timeseries_<controller>_c<cycle>.csv), the URDF.
-// Outputs: PNGs (and motion.mp4) in --out; a one-line summary on stdout.
+// Outputs: PNGs (and motion.mp4) in --out, with a manifest.json ("armbench_output": "render");
+//          a one-line summary on stdout. --out follows experiment/output_policy.hpp (a previous
+//          rendering is replaced only with --force) and is published with one rename when every
+//          picture is written (experiment/staging_dir.hpp): a failure leaves the old one as it was.
 // Errors : a missing CSV, a bad size, no GL context, an unwritable --out: RenderError, printed
 //          as "armbench: error: ..." with exit status 2.
 #ifdef ARMBENCH_HAVE_RENDER
@@ -17,7 +20,11 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "app/command_registry.hpp"
+#include "experiment/output_policy.hpp"
+#include "experiment/staging_dir.hpp"
 #include "model/robot_model.hpp"
 #include "render/case_renderings.hpp"
 #include "render/png_writer.hpp"
@@ -32,7 +39,7 @@ struct RenderArgs {
   std::optional<int> cycle;
   double fps = 25.0;
   double magnify = 50.0;
-  bool reference = false, no_video = false;
+  bool reference = false, no_video = false, force = false;
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -66,7 +73,24 @@ std::vector<double> parse_times(const std::string& text) {
   return times;
 }
 
+int render_into(const RenderArgs& a, const std::string& out_dir);
+
 int run_render(const RenderArgs& a) {
+  experiment::check_output_target(a.out_dir, experiment::OutputKind::render, a.force, {a.case_dir, a.model});
+  experiment::StagingDir staging(a.out_dir);
+  const int status = render_into(a, staging.path().string());
+  nlohmann::json manifest;
+  manifest["armbench_output"] = "render";  // what the --out policy recognises
+  manifest["case"] = a.case_dir;
+  manifest["controller"] = a.controller;
+  manifest["model"] = a.model;
+  experiment::write_file_atomically(staging.path() / "manifest.json", manifest.dump(2) + "\n");
+  staging.commit();
+  return status;
+}
+
+/// Writes the pictures into `out_dir` (the staging directory); messages name --out.
+int render_into(const RenderArgs& a, const std::string& out_dir) {
   render::RenderOptions opt;
   std::tie(opt.width, opt.height) = parse_size(a.size);
   opt.controller = a.controller;
@@ -75,7 +99,7 @@ int run_render(const RenderArgs& a) {
   opt.frame_rate = a.fps;
   opt.deviation_magnification = a.magnify;
   opt.video = !a.no_video;
-  opt.out_dir = a.out_dir;
+  opt.out_dir = out_dir;
   model::RobotModel robot_model;
   try {
     robot_model = model::load_urdf(a.model);
@@ -94,10 +118,6 @@ int run_render(const RenderArgs& a) {
   const std::vector<double> times = parse_times(a.frames);
   const render::RunTimeseries run =
       render::read_run_timeseries(render::timeseries_path(a.case_dir, a.controller, a.cycle));
-  std::error_code ec;
-  std::filesystem::create_directories(a.out_dir, ec);
-  if (!std::filesystem::is_directory(a.out_dir))
-    throw render::RenderError("cannot create output directory " + a.out_dir);
   const render::RobotDrawing robot(robot_model);
   render::GlSceneRenderer renderer(opt.surface_factory, opt.width, opt.height, opt.still_supersample);
   for (double t : times) {
@@ -110,7 +130,7 @@ int run_render(const RenderArgs& a) {
                   std::filesystem::absolute(run.file).parent_path().filename().string().c_str(),
                   run.file.stem().string().c_str(), run.t[k]);
     render::write_png(render::render_run_sample(renderer, robot, run, k, opt, caption),
-                      std::filesystem::path(a.out_dir) / name);
+                      std::filesystem::path(out_dir) / name);
   }
   std::cout << "render: " << times.size() << " samples of " << run.file.string() << " in " << a.out_dir << "\n";
   return 0;
@@ -122,7 +142,11 @@ std::function<int()> setup(CLI::App& root) {
       root.add_subcommand("render", "Render stills, frames, an MP4 and the Case 3 path figure of a recorded run");
   sub->add_option("--case", args->case_dir, "case run directory holding timeseries_<controller>_c<cycle>.csv")
       ->required();
-  sub->add_option("--out", args->out_dir, "output directory for the pictures")->required();
+  sub->add_option("--out", args->out_dir,
+                  "new directory for the pictures (an existing one only with --force, and only a previous "
+                  "rendering)")
+      ->required();
+  sub->add_flag("--force", args->force, "replace --out when it holds a previous armbench rendering");
   sub->add_option("--controller", args->controller, "controller whose run is shown (flc, sofc, sfrbfnc, pid, hfnc)")
       ->capture_default_str();
   sub->add_option("--cycle", args->cycle, "learning cycle (default: the last recorded one)")

@@ -9,6 +9,7 @@
 
 #include "experiment/case_config.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/output_policy.hpp"
 #include "experiment/reproduction.hpp"
 #include "experiment/staging_dir.hpp"
 #include "experiment/thresholds.hpp"
@@ -24,16 +25,49 @@ using namespace armbench;
 struct ReproduceArgs {
   std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds;
   double margin = 1.5, floor = 1e-3;
-  bool quiet = false, no_render = false;
+  bool quiet = false, no_render = false, force = false;
   int jobs = 2;
 };
+
+/// The --out policy (output_policy.hpp) with every case file and what it names as inputs.
+void check_reproduce_out(const ReproduceArgs& a) {
+  std::vector<std::filesystem::path> inputs = {a.experiments, a.check_thresholds};
+  for (const char* name : experiment::kPaperCases) {
+    const auto cfg = experiment::load_case(std::filesystem::path(a.experiments) / (std::string(name) + ".yaml"));
+    for (const auto& p : experiment::case_input_paths(cfg, std::nullopt)) inputs.push_back(p);
+  }
+  experiment::check_output_target(a.out, experiment::OutputKind::reproduce, a.force, inputs);
+}
+
+#ifdef ARMBENCH_HAVE_RENDER
+/// Renders every staged case; a failure is reported and keeps the numbers (exit 4).
+int render_cases(const ReproduceArgs& a, const experiment::ReproduceResult& r) {
+  int status = 0;
+  for (const auto& c : r.cases) {
+    try {
+      const auto model = model::load_urdf(
+          experiment::load_case(std::filesystem::path(a.experiments) / (c.case_name + ".yaml")).urdf.string());
+      render::RenderOptions ro;
+      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+      render::write_case_renderings(model, c.dir, ro);
+    } catch (const std::exception& e) {
+      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
+      status = armbench::app::kExitRenderFailed;
+    }
+  }
+  return status;
+}
+#endif
 
 std::function<int()> setup_reproduce(CLI::App& root) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = root.add_subcommand(
       "reproduce", "Run the paper's Cases 1-3 (2 and 3 from Case 1's learned state) and compare with the paper");
   cmd->footer(armbench::app::kExitCodeFooter);
-  cmd->add_option("--out", a->out, "results directory (default results)");
+  cmd->add_option("--out", a->out,
+                  "new results directory (default results; an existing one only with --force, and only a "
+                  "previous reproduction's)");
+  cmd->add_flag("--force", a->force, "replace --out when it holds a previous armbench reproduction");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
   cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
@@ -48,13 +82,20 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   return [a]() -> int {
     std::optional<experiment::Thresholds> thresholds;
     if (!a->check_thresholds.empty()) thresholds = experiment::load_thresholds(a->check_thresholds);
+    check_reproduce_out(*a);
     experiment::ReproduceOptions o;
     o.experiments_dir = a->experiments;
     o.out = a->out;
     o.quiet = a->quiet;
     o.jobs = a->jobs;
     o.command_line = "armbench reproduce --out " + a->out;
-    const experiment::ReproduceResult r = experiment::run_reproduction(o);
+    int render_status = 0;  // a failed rendering keeps every number but is not a success
+    experiment::BeforePublish render_staged;
+#ifdef ARMBENCH_HAVE_RENDER
+    if (!a->no_render)
+      render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(*a, staged); };
+#endif
+    const experiment::ReproduceResult r = experiment::run_reproduction(o, render_staged);
     char line[256];
     std::snprintf(line, sizeof line,
                   "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
@@ -71,23 +112,6 @@ std::function<int()> setup_reproduce(CLI::App& root) {
       std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
                 << " (" << c.numbers << ")\n";
     }
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!a->no_render) {
-      for (const auto& c : r.cases) {
-        try {
-          const auto model = model::load_urdf(
-              experiment::load_case(std::filesystem::path(a->experiments) / (c.case_name + ".yaml")).urdf.string());
-          render::RenderOptions ro;
-          ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-          render::write_case_renderings(model, c.dir, ro);
-        } catch (const std::exception& e) {
-          std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-          render_status = armbench::app::kExitRenderFailed;
-        }
-      }
-    }
-#endif
     if (!a->write_thresholds.empty()) {
       std::vector<experiment::CaseMetrics> cm;
       for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});

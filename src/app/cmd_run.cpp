@@ -9,6 +9,7 @@
 #include "experiment/case_config.hpp"
 #include "experiment/case_runner.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/output_policy.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
 #ifdef ARMBENCH_HAVE_RENDER
@@ -23,7 +24,7 @@ struct RunArgs {
   std::string case_file, out, controllers, initial_state, check_thresholds;
   int cycles = 0;
   long long seed = -1;
-  bool quiet = false, no_render = false;
+  bool quiet = false, no_render = false, force = false;
   int jobs = 2;
 };
 
@@ -32,7 +33,10 @@ std::function<int()> setup_run(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
   cmd->footer(armbench::app::kExitCodeFooter);
   cmd->add_option("case", args->case_file, "case YAML, e.g. experiments/case1.yaml")->required();
-  cmd->add_option("--out", args->out, "results directory (replaced only when the run succeeds)")->required();
+  cmd->add_option("--out", args->out,
+                  "new results directory (an existing one only with --force, and only a previous run's)")
+      ->required();
+  cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench run output");
   cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
   cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run)")
       ->check(CLI::PositiveNumber);
@@ -56,6 +60,13 @@ std::function<int()> setup_run(CLI::App& root) {
     o.command_line = "armbench run " + args->case_file + " --out " + args->out;
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
+    {  // the --out policy, before anything is written (output_policy.hpp)
+      const experiment::CaseConfig cfg = experiment::load_case(args->case_file);
+      std::vector<std::filesystem::path> inputs = experiment::case_input_paths(
+          cfg, o.initial_state_dir ? o.initial_state_dir : experiment::resolve_initial_state_dir(cfg, o.out));
+      inputs.emplace_back(args->check_thresholds);
+      experiment::check_output_target(o.out, experiment::OutputKind::run, args->force, inputs);
+    }
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
     if (!args->quiet) {
       std::cerr << "[" << r.case_name << "] wrote " << r.dir.string() << ": simulated " << r.simulated_time_s

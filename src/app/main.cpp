@@ -6,6 +6,9 @@
 #include <map>
 
 #include "app/command_registry.hpp"
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+#include "experiment/staging_dir.hpp"
+#endif
 
 namespace armbench::app {
 
@@ -38,6 +41,10 @@ int main(int argc, char** argv) {
     if (subs.size() > before) runners[subs.back()] = std::move(run);
   }
 
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+  // SIGINT/SIGTERM/SIGHUP remove half-written staging directories (experiment/staging_dir.hpp).
+  armbench::experiment::install_staging_cleanup_on_signals();
+#endif
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

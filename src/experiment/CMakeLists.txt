@@ -27,15 +27,18 @@ add_library(armbench_case STATIC
   metrics.cpp
   timeseries_csv.cpp
   staging_dir.cpp
+  staging_cleanup.cpp
   manifest.cpp
   thresholds.cpp
   paper_comparison.cpp
   learned_state.cpp
   results_report.cpp
-  cli_support.cpp)
+  cli_support.cpp
+  output_policy.cpp)
 target_link_libraries(armbench_case
   PUBLIC armbench_common armbench_yaml armbench_control armbench_kinematics armbench_trajectory
          armbench_model armbench_plant_options nlohmann_json::nlohmann_json Eigen3::Eigen
+         Threads::Threads
   PRIVATE OpenSSL::Crypto armbench_warnings)
 target_compile_definitions(armbench_case PRIVATE
   ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

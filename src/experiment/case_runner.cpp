@@ -50,7 +50,21 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   return s;
 }
 
+/// `p` as it will read once the staging tree holding it is published (RunOptions).
+std::string published(const RunOptions& opt, const fs::path& p) {
+  const std::string s = p.string(), root = opt.staged_root.string();
+  if (root.empty() || s.compare(0, root.size(), root) != 0) return s;
+  return opt.published_root.string() + s.substr(root.size());
+}
+
 }  // namespace
+
+void validate_case_inputs(const CaseConfig& cfg) {
+  const model::RobotModel robot = model::load_urdf(cfg.urdf.string());
+  model::load_actuators(cfg.actuators.string());
+  make_reference(cfg, joint_limits_from_model(robot));
+  for (const ControllerRun& r : cfg.controllers) control::make_controller(r.config);
+}
 
 CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -188,10 +202,12 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   for (const Job& j : jobs) mi.controllers.push_back(j.run->name);
   mi.command_line = opt.command_line;
   nlohmann::json manifest = make_manifest(mi);
+  manifest["armbench_output"] = "run";  // what the --out policy recognises (output_policy.hpp)
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = cfg.control_rate_hz;
   manifest["physics_dt"] = cfg.plant.physics_dt;
-  if (state_dir) manifest["initial_state_from"] = state_dir->string();
+  if (state_dir) manifest["initial_state_from"] = published(opt, *state_dir);
+  for (auto& f : manifest["input_files"]) f["path"] = published(opt, f["path"].get<std::string>());
   write_file_atomically(staging.path() / "manifest.json", manifest.dump(2) + "\n");
   staging.commit();
   return result;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
 
 namespace armbench::experiment {
@@ -33,6 +34,9 @@ struct RunOptions {
   bool quiet = false;
   int jobs = 2;
   std::string command_line;
+  /// When `out` lies in a staging tree that will be published elsewhere (reproduce): paths under
+  /// `staged_root` are recorded in the manifest as under `published_root`.
+  std::filesystem::path staged_root, published_root;
 };
 
 struct CaseResult {
@@ -45,5 +49,10 @@ struct CaseResult {
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+/// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
+/// actuator files, the reference trajectory (reachability, joint limits), the construction of
+/// every controller. Throws what run_case would throw, before any simulation step.
+void validate_case_inputs(const CaseConfig& cfg);
 
 }  // namespace armbench::experiment

@@ -23,6 +23,13 @@ std::string join_command_line(int argc, const char* const* argv) {
   return s;
 }
 
+std::vector<std::filesystem::path> case_input_paths(const CaseConfig& cfg,
+                                                    const std::optional<std::filesystem::path>& state_dir) {
+  std::vector<std::filesystem::path> inputs = {cfg.file, cfg.urdf, cfg.actuators};
+  if (state_dir) inputs.push_back(*state_dir);
+  return inputs;
+}
+
 int check_and_print_thresholds(const Thresholds& t, const std::string& case_name, const std::vector<MetricsRow>& rows,
                                std::ostream& out) {
   const std::vector<ThresholdCheck> checks = check_thresholds(t, case_name, rows);

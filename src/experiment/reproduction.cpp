@@ -1,22 +1,73 @@
 #include "experiment/reproduction.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cstdio>
+#include <set>
+#include <system_error>
+
+#include "experiment/case_config.hpp"
+#include "experiment/staging_dir.hpp"
 
 namespace armbench::experiment {
 
 namespace fs = std::filesystem;
 
-ReproduceResult run_reproduction(const ReproduceOptions& o) {
+namespace {
+
+/// Entries of <out> that a reproduction writes; everything else in a previous <out> is carried.
+bool produced_by_reproduce(const std::string& name) {
+  static const std::set<std::string> produced = {"case1", "case2", "case3", "paper_comparison.csv", "claims.csv",
+                                                 "manifest.json"};
+  return produced.count(name) > 0;
+}
+
+/// Hard links (a copy where links are impossible) of the previous tree's other entries; README.md
+/// among them, so its hand-written text survives the splice of the generated section.
+void carry_other_entries(const fs::path& previous, const fs::path& staged) {
+  std::error_code ec;
+  if (!fs::is_directory(previous, ec)) return;
+  for (const fs::directory_entry& e : fs::directory_iterator(previous)) {
+    const std::string name = e.path().filename().string();
+    if (produced_by_reproduce(name)) continue;
+    const fs::path to = staged / name;
+    fs::copy(e.path(), to, fs::copy_options::recursive | fs::copy_options::create_hard_links |
+                               fs::copy_options::copy_symlinks, ec);
+    if (ec) {
+      ec.clear();
+      fs::remove_all(to, ec);
+      fs::copy(e.path(), to, fs::copy_options::recursive | fs::copy_options::copy_symlinks);
+    }
+  }
+}
+
+void write_top_manifest(const fs::path& dir, const ReproduceOptions& o) {
+  nlohmann::json j;
+  j["armbench_output"] = "reproduce";  // what the --out policy recognises (output_policy.hpp)
+  j["command_line"] = o.command_line;
+  j["cases"] = std::vector<std::string>(std::begin(kPaperCases), std::end(kPaperCases));
+  j["experiments_dir"] = o.experiments_dir.string();
+  write_file_atomically(dir / "manifest.json", j.dump(2) + "\n");
+}
+
+}  // namespace
+
+ReproduceResult run_reproduction(const ReproduceOptions& o, const BeforePublish& before_publish) {
   const auto start = std::chrono::steady_clock::now();
+  for (const char* name : kPaperCases)  // every input checked before the first simulation step
+    validate_case_inputs(load_case(o.experiments_dir / (std::string(name) + ".yaml")));
+  StagingDir staging(o.out);
+  carry_other_entries(o.out, staging.path());
   ReproduceResult result;
-  fs::create_directories(o.out);
   for (const char* name : kPaperCases) {
     RunOptions ro;
-    ro.out = o.out / name;
+    ro.out = staging.path() / name;
     ro.quiet = o.quiet;
     ro.jobs = o.jobs;
     ro.command_line = o.command_line;
+    ro.staged_root = staging.path();
+    ro.published_root = staging.final_path();
     result.cases.push_back(run_case(o.experiments_dir / (std::string(name) + ".yaml"), ro));
     result.simulated_time_s += result.cases.back().simulated_time_s;
   }
@@ -30,7 +81,11 @@ ReproduceResult run_reproduction(const ReproduceOptions& o) {
       "Cases 2 and 3 start from the learned state Case 1 saved after each controller's reported cycle. "
       "Per-case wall time, real-time factor, input hashes and library versions are in each case's "
       "manifest.json.\n";
-  result.report = write_results_report(o.out, runs, how);
+  result.report = write_results_report(staging.path(), runs, how);
+  write_top_manifest(staging.path(), o);
+  if (before_publish) before_publish(result);
+  staging.commit();
+  for (CaseResult& c : result.cases) c.dir = staging.final_path() / c.dir.filename();
   return result;
 }
 

@@ -1,10 +1,16 @@
 #pragma once
 // An output directory that appears complete or not at all.
 //
-// Everything is written into a sibling `<out>.tmp-XXXXXX` (mkdtemp); commit() replaces `<out>`
-// by it (the old `<out>`, if any, is first moved aside and removed only after the rename
-// succeeded). If commit() is never reached (an exception, a bad input), the destructor removes the
-// temporary directory, so no half-written results directory is ever left behind.
+// Everything is written into a sibling `<out>.tmp-<pid>-XXXXXX` (mkdtemp), held under flock(2)
+// while its owner lives. commit() publishes it with ONE rename: renameat2(RENAME_EXCHANGE) swaps
+// it with an existing `<out>` (then the old tree, now under the staging name, is removed), or a
+// plain rename(2) when `<out>` does not exist. A kill at any instant therefore leaves either the
+// old `<out>` or the new one, never a mix and never no `<out>` at all; what remains is a staging
+// directory beside `<out>`.
+// Cleaning up: the destructor removes an uncommitted staging directory (exceptions, bad input);
+// install_staging_cleanup_on_signals() makes SIGINT/SIGTERM/SIGHUP remove every live staging
+// directory before the process dies of the signal; and every new StagingDir first removes the
+// staging directories of `<out>` left by killed runs (owner pid gone and lock free).
 // write_file_atomically() does the same for a single file (tmp file + rename).
 #include <filesystem>
 #include <string>
@@ -24,8 +30,16 @@ class StagingDir {
 
  private:
   std::filesystem::path final_, tmp_;
+  int lock_fd_ = -1;
   bool committed_ = false;
 };
+
+/// Removes the staging directories of `final_dir` whose owner is gone (a kill -9); returns how many.
+int remove_stale_staging_dirs(const std::filesystem::path& final_dir);
+
+/// For a command-line program: SIGINT, SIGTERM and SIGHUP remove every live staging directory,
+/// then the process dies of the signal (its default action). Call once, before threads start.
+void install_staging_cleanup_on_signals();
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& content);
 

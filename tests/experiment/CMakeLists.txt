@@ -6,7 +6,7 @@
 if(NOT TARGET armbench_case)
   return()
 endif()
-add_executable(test_experiment test_case_config.cpp test_outputs.cpp)
+add_executable(test_experiment test_case_config.cpp test_outputs.cpp test_output_policy.cpp)
 target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
@@ -25,7 +25,7 @@ gtest_discover_tests(test_experiment_sim WORKING_DIRECTORY ${CMAKE_CURRENT_BINAR
 # One reproduction shared by the gate and the claim tests.
 set(ARMBENCH_REGRESSION_DIR ${CMAKE_BINARY_DIR}/regression)
 add_test(NAME experiment.reproduce
-         COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR}
+         COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR} --force
                  --experiments ${PROJECT_SOURCE_DIR}/experiments --quiet --no-render)
 set_tests_properties(experiment.reproduce PROPERTIES FIXTURES_SETUP armbench_reproduction
                      LABELS "regression" TIMEOUT 600)
@@ -38,3 +38,9 @@ foreach(t RegressionGate.AllCasesWithinThresholds PaperClaims.ReportedWithTheirN
   set_tests_properties(experiment.${t} PROPERTIES FIXTURES_REQUIRED armbench_reproduction LABELS "regression"
                        ENVIRONMENT "ARMBENCH_REGRESSION_DIR=${ARMBENCH_REGRESSION_DIR}")
 endforeach()
+
+# kill -9 at random points of `reproduce`, SIGTERM/SIGINT during run and reproduce (20 trials).
+add_test(NAME experiment.kill_reproduce
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_reproduce_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch_kill_reproduce 20)
+set_tests_properties(experiment.kill_reproduce PROPERTIES LABELS "simulation" TIMEOUT 900)

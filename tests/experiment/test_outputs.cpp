@@ -2,6 +2,9 @@
 // small hand-made inputs whose right answers are computed here by hand.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 
 #include "experiment/manifest.hpp"
@@ -133,6 +136,27 @@ TEST(StagingDir, NoCommitLeavesNothingAndKeepsTheOldDirectory) {
     ++entries;
   }
   EXPECT_EQ(entries, 1u);
+}
+
+TEST(StagingDir, StaleStagingOfADeadRunIsRemovedALiveOneKept) {
+  const auto dir = scratch("staging_stale");
+  const auto out = dir / "results";
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // a pid whose process is gone, as after a kill -9
+  const auto dead = dir / ("results.tmp-" + std::to_string(child) + "-AbC123");
+  const auto live = dir / ("results.tmp-" + std::to_string(::getpid()) + "-XyZ789");
+  const auto other = dir / "results.tmp-notes";  // not a staging name: never touched
+  write_text(dead / "case1/metrics.csv", "half");
+  write_text(live / "case1/metrics.csv", "in progress");
+  write_text(other / "a.txt", "mine");
+  {
+    StagingDir s(out);  // cleans up first
+    EXPECT_FALSE(std::filesystem::exists(dead));
+    EXPECT_TRUE(std::filesystem::exists(live / "case1/metrics.csv"));
+  }
+  EXPECT_EQ(read_text(other / "a.txt"), "mine");
 }
 
 TEST(Manifest, Sha256OfAKnownString) {

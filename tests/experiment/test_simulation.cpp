@@ -123,13 +123,61 @@ TEST(RunnerCli, MissingLearnedStateFailsCleanly) {
 TEST(RunnerCli, ExistingResultsSurviveAFailedRun) {
   const auto dir = scratch("cli_keep");
   write_text(dir / "out/metrics.csv", "previous");
+  write_text(dir / "out/manifest.json", R"({"armbench_output": "run"})");
   std::string t = case_text("case2");
   replace_once(t, "move_s: 2.5", "move_s: -2.5");
   write_text(dir / "bad.yaml", t);
-  const CliResult r =
-      run_cli("run '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "' --quiet", dir);
+  const CliResult r = run_cli(
+      "run '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "' --force --quiet", dir);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(read_text(dir / "out/metrics.csv"), "previous");
+}
+
+// The --out policy through the program (output_policy.hpp): a quick PID run of Case 1.
+std::string quick_run(const std::filesystem::path& case_file, const std::filesystem::path& out) {
+  return "run '" + case_file.string() + "' --out '" + out.string() + "' --controllers pid --cycles 1 --quiet --no-render";
+}
+
+TEST(RunnerCli, OutPolicyRefusesAUsersDirectoryAndTouchesNothing) {
+  const auto dir = scratch("cli_out_user");
+  write_text(dir / "case1.yaml", case_text("case1"));
+  write_text(dir / "mine/notes.txt", "keep me");
+  for (const char* force : {"", " --force"}) {
+    const CliResult r = run_cli(quick_run(dir / "case1.yaml", dir / "mine") + force, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find("not an armbench output"), std::string::npos) << r.stderr_text;
+  }
+  EXPECT_EQ(read_text(dir / "mine/notes.txt"), "keep me");
+  const CliResult f = run_cli(quick_run(dir / "case1.yaml", dir / "mine/notes.txt") + " --force", dir);
+  EXPECT_EQ(f.exit_code, 2) << f.stderr_text;
+  EXPECT_EQ(read_text(dir / "mine/notes.txt"), "keep me");
+  EXPECT_EQ(run_cli(quick_run(dir / "case1.yaml", "/dev/null") + " --force", dir).exit_code, 2);
+  EXPECT_TRUE(std::filesystem::exists("/dev/null"));
+}
+
+TEST(RunnerCli, OutPolicyRefusesTheCaseFilesOwnDirectory) {
+  const auto dir = scratch("cli_out_input");
+  write_text(dir / "experiments/case1.yaml", case_text("case1"));
+  const CliResult r = run_cli(quick_run(dir / "experiments/case1.yaml", dir / "experiments") + " --force", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("holds the input"), std::string::npos) << r.stderr_text;
+  EXPECT_TRUE(std::filesystem::exists(dir / "experiments/case1.yaml"));
+}
+
+TEST(RunnerCli, OutPolicyReplacesAPreviousRunOnlyWithForce) {
+  const auto dir = scratch("cli_out_force");
+  write_text(dir / "case1.yaml", case_text("case1"));
+  ASSERT_EQ(run_cli(quick_run(dir / "case1.yaml", dir / "out"), dir).exit_code, 0);
+  const std::string first = read_text(dir / "out/metrics.csv");
+  const CliResult again = run_cli(quick_run(dir / "case1.yaml", dir / "out"), dir);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.stderr_text.find("pass --force"), std::string::npos) << again.stderr_text;
+  EXPECT_EQ(run_cli(quick_run(dir / "case1.yaml", dir / "out") + " --force", dir).exit_code, 0);
+  EXPECT_EQ(read_text(dir / "out/metrics.csv"), first);
+  const CliResult repro = run_cli("reproduce --out '" + (dir / "out").string() + "' --force --no-render --quiet "
+                                  "--experiments '" + (source_dir() / "experiments").string() + "'", dir);
+  EXPECT_EQ(repro.exit_code, 2) << "a run output is not a reproduction: " << repro.stderr_text;
+  EXPECT_EQ(read_text(dir / "out/metrics.csv"), first);
 }
 
 TEST(RegressionGate, BitesOnADegradedController) {
