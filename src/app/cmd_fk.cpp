@@ -4,10 +4,11 @@
 //          (`armbench fk -430 60.83 57.84 -1.55 -56.28 0`).
 // Outputs: first line the tool-point position `x y z` in mm, numbers only, separated by spaces;
 //          then labelled lines: the flange position (mm) and the tool axis (unit vector, world).
-// Errors : wrong count or non-numbers are CLI11 parse errors (exit non-zero).
+// Errors : wrong count, non-numbers, NaN, infinities or |q| > 1e6 are usage errors (exit 1).
 #include <cstdio>
 #include <vector>
 
+#include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 #include "common/units.hpp"
 #include "kinematics/dh_kinematics.hpp"
@@ -18,7 +19,7 @@ namespace {
 std::function<int()> setup_fk(CLI::App& root) {
   auto values = std::make_shared<std::vector<double>>();
   CLI::App* sub = root.add_subcommand("fk", "Forward kinematics: tool point (mm) for joints q1..q6 (mm, deg)");
-  sub->add_option("q", *values, "q1 (mm) q2 q3 q4 q5 q6 (deg)")->expected(6)->required()->check(CLI::Number);
+  sub->add_option("q", *values, "q1 (mm) q2 q3 q4 q5 q6 (deg)")->expected(6)->required()->check(finite_number());
   return [values]() {
     kinematics::JointVector q;
     units::joints_to_si(*values, std::span<double>(q.data(), 6));

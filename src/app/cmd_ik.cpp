@@ -13,6 +13,7 @@
 #include <iostream>
 #include <vector>
 
+#include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 #include "common/units.hpp"
 #include "kinematics/dh_kinematics.hpp"
@@ -56,8 +57,8 @@ std::function<int()> setup_ik(CLI::App& root) {
   auto args = std::make_shared<IkArgs>();
   CLI::App* sub = root.add_subcommand(
       "ik", "Inverse kinematics: joints q1..q6 (mm, deg) for a tool point x y z (mm), tool horizontal");
-  sub->add_option("xyz", args->xyz, "tool point x y z (mm)")->expected(3)->required()->check(CLI::Number);
-  sub->add_option("--q6", args->q6_deg, "wrist roll (deg)")->capture_default_str();
+  sub->add_option("xyz", args->xyz, "tool point x y z (mm)")->expected(3)->required()->check(finite_number());
+  sub->add_option("--q6", args->q6_deg, "wrist roll (deg)")->capture_default_str()->check(finite_number());
   sub->add_option("--urdf", args->urdf, "URDF whose joint ranges bound the solution")
       ->capture_default_str()
       ->each([args](const std::string&) { args->urdf_given = true; });

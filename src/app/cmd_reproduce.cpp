@@ -1,6 +1,7 @@
 // `armbench reproduce --out results`: the paper's Cases 1-3 in order (src/experiment).
 #include <iostream>
 
+#include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 
 #ifdef ARMBENCH_HAVE_EXPERIMENT
@@ -69,7 +70,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
                   "previous reproduction's)");
   cmd->add_flag("--force", a->force, "replace --out when it holds a previous armbench reproduction");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
-  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(armbench::app::plain_integer(1, 64));
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", a->no_render, "skip the stills / frames / video");
   cmd->add_option("--check-thresholds", a->check_thresholds,
@@ -81,7 +82,10 @@ std::function<int()> setup_reproduce(CLI::App& root) {
       ->check(CLI::NonNegativeNumber);
   return [a]() -> int {
     std::optional<experiment::Thresholds> thresholds;
-    if (!a->check_thresholds.empty()) thresholds = experiment::load_thresholds(a->check_thresholds);
+    if (!a->check_thresholds.empty()) {
+      thresholds = experiment::load_thresholds(a->check_thresholds);
+      experiment::check_threshold_cases(*thresholds, {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
+    }
     check_reproduce_out(*a);
     experiment::ReproduceOptions o;
     o.experiments_dir = a->experiments;
@@ -120,8 +124,11 @@ std::function<int()> setup_reproduce(CLI::App& root) {
     }
     if (thresholds) {
       int failed = 0;
-      for (const auto& c : r.cases)
-        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, std::cout);
+      for (const auto& c : r.cases) {
+        std::vector<std::string> ran;
+        for (const auto& [name, cycles] : c.reported_cycles) ran.push_back(name);
+        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, ran, std::cout);
+      }
       if (failed > 0) {
         std::cout << "regression: " << failed << " bound(s) exceeded\n";
         return armbench::app::kExitThresholdExceeded;

@@ -1,9 +1,11 @@
 // `armbench run CASE.yaml --out DIR`: one case of the paper on the simulator (src/experiment).
 #include <iostream>
 
+#include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 
 #ifdef ARMBENCH_HAVE_EXPERIMENT
+#include <limits>
 #include <memory>
 
 #include "experiment/case_config.hpp"
@@ -37,21 +39,24 @@ std::function<int()> setup_run(CLI::App& root) {
                   "new results directory (an existing one only with --force, and only a previous run's)")
       ->required();
   cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench run output");
-  cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
-  cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "override the case's seed")->check(CLI::NonNegativeNumber);
+  CLI::Option* controllers_option =
+      cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
+  cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run), 1..1000")
+      ->check(armbench::app::plain_integer(1, 1000));  // the case file's own bound (case_config.cpp)
+  cmd->add_option("--seed", args->seed, "override the case's seed")
+      ->check(armbench::app::plain_integer(0, static_cast<std::uint64_t>(std::numeric_limits<long long>::max())));
   cmd->add_option("--initial-state", args->initial_state,
                   "directory with learned_<controller>.txt (overrides initial_state_from)");
   cmd->add_option("--check-thresholds", args->check_thresholds,
                   "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
-  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")->check(armbench::app::plain_integer(1, 64));
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", args->no_render, "skip the stills / frames / video");
-  return [args]() -> int {
+  return [args, controllers_option]() -> int {
     experiment::RunOptions o;
     o.out = args->out;
-    o.controllers = experiment::split_list(args->controllers);
+    if (controllers_option->count() > 0)  // given, even as '': then it must name controllers
+      o.controllers = experiment::parse_controller_list(args->controllers);
     if (args->cycles > 0) o.cycles = args->cycles;
     if (args->seed >= 0) o.seed = static_cast<std::uint64_t>(args->seed);
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
@@ -88,7 +93,9 @@ std::function<int()> setup_run(CLI::App& root) {
     }
 #endif
     if (thresholds) {
-      if (experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, std::cout) > 0)
+      std::vector<std::string> ran;
+      for (const auto& [name, cycles] : r.reported_cycles) ran.push_back(name);
+      if (experiment::check_and_print_thresholds(*thresholds, r.case_name, r.rows, ran, std::cout) > 0)
         return armbench::app::kExitThresholdExceeded;
     }
     return render_status;

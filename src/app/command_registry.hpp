@@ -12,6 +12,8 @@ namespace armbench::app {
 // Exit codes of the armbench program: 0 success; 1 usage error or unreachable target; 2 any other
 // error (bad input names file, field and value); 3 a regression threshold was exceeded (run,
 // reproduce); 4 rendering failed after every number was written (run, reproduce).
+inline constexpr int kExitUsage = 1;
+inline constexpr int kExitError = 2;
 inline constexpr int kExitThresholdExceeded = 3;
 inline constexpr int kExitRenderFailed = 4;
 inline constexpr const char* kExitCodeFooter =

@@ -4,9 +4,12 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <new>
+#include <string>
 
 #include "app/command_registry.hpp"
 #ifdef ARMBENCH_HAVE_EXPERIMENT
+#include "experiment/cli_support.hpp"
 #include "experiment/staging_dir.hpp"
 #endif
 
@@ -21,6 +24,22 @@ bool register_command(std::string name, CommandSetup setup) {
   command_registry().push_back({std::move(name), std::move(setup)});
   return true;
 }
+
+namespace {
+
+/// `armbench rn`: name the unknown subcommand (CLI11 would only say that one is required).
+int check_subcommand_name(int argc, char** argv, const std::vector<CommandEntry>& entries) {
+  if (argc < 2 || argv[1][0] == '-') return 0;
+  std::string known;
+  for (const CommandEntry& e : entries) {
+    if (e.name == argv[1]) return 0;
+    known += (known.empty() ? "" : ", ") + e.name;
+  }
+  std::cerr << "armbench: error: unknown subcommand '" << argv[1] << "' (one of: " << known << "; see --help)\n";
+  return kExitUsage;
+}
+
+}  // namespace
 
 }  // namespace armbench::app
 
@@ -45,18 +64,28 @@ int main(int argc, char** argv) {
   // SIGINT/SIGTERM/SIGHUP remove half-written staging directories (experiment/staging_dir.hpp).
   armbench::experiment::install_staging_cleanup_on_signals();
 #endif
+  if (const int code = check_subcommand_name(argc, argv, entries)) return code;
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return root.exit(e);
+    // --help and --version exit 0; every usage error exits 1, as documented (not CLI11's 105-114).
+    return root.exit(e) == 0 ? 0 : kExitUsage;
   }
   try {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
+#ifdef ARMBENCH_HAVE_EXPERIMENT
+  } catch (const armbench::experiment::UsageError& e) {
+    std::cerr << "armbench: error: " << e.what() << "\n";
+    return kExitUsage;
+#endif
+  } catch (const std::bad_alloc&) {
+    std::cerr << "armbench: error: out of memory (an input asks for more work than this machine holds)\n";
+    return kExitError;
   } catch (const std::exception& e) {
     std::cerr << "armbench: error: " << e.what() << "\n";
-    return 2;
+    return kExitError;
   }
-  return 1;
+  return kExitUsage;
 }

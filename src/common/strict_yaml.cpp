@@ -12,25 +12,92 @@ namespace {
 std::string child_path(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
+
+int mark_line(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
+
+/// Flow nesting ([ and { outside quotes and comments) deeper than kMaxYamlDepth would make the
+/// recursive parser of yaml-cpp run out of stack; found before it parses.
+void check_flow_depth(const std::string& text, const std::string& name) {
+  int depth = 0, line = 1;
+  char quote = 0;
+  bool comment = false;
+  for (char c : text) {
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      quote = 0;  // an apostrophe of a plain scalar ("Lian's") must not hide the next lines
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    else if (c == '#') comment = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxYamlDepth)
+        throw ConfigError(name, line, "", "", "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+    } else if ((c == ']' || c == '}') && depth > 0) --depth;
+  }
+}
+
+/// Mapping keys must be plain scalars, each at most once (yaml-cpp keeps the first of a duplicate
+/// silently); nesting, also by indentation, is bounded.
+constexpr long kMaxYamlNodes = 1'000'000;  // aliases can make a small text a huge tree
+
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth, long& visited) {
+  if (++visited > kMaxYamlNodes)
+    throw ConfigError(file, mark_line(n), path, "", "more than " + std::to_string(kMaxYamlNodes) +
+                                                        " nodes (anchors and aliases expanded)");
+  if (depth > kMaxYamlDepth)
+    throw ConfigError(file, mark_line(n), path, "", "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, visited);
+  } else if (n.IsMap()) {
+    std::vector<std::string> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw ConfigError(file, mark_line(kv.first), path, "", "a mapping key must be a plain scalar, not a "
+                                                                  "sequence or mapping");
+      const std::string key = kv.first.Scalar();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end())
+        throw ConfigError(file, mark_line(kv.first), child_path(path, key), "", "duplicate key");
+      seen.push_back(key);
+      check_tree(kv.second, file, child_path(path, key), depth + 1, visited);
+    }
+  }
+}
 }  // namespace
 
 YamlNode YamlNode::load_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);  // before opening: a FIFO would block in open()
+  if (st.type() == std::filesystem::file_type::not_found) throw ConfigError(path, 0, "", "", "no such file");
+  if (!std::filesystem::is_regular_file(st))
+    throw ConfigError(path, 0, "", "", "not a regular file (a directory, device or FIFO is never read)");
+  if (std::filesystem::file_size(path, ec) > kMaxYamlBytes)
+    throw ConfigError(path, 0, "", "", "larger than " + std::to_string(kMaxYamlBytes) + " bytes");
   std::ifstream in(path);
-  if (!in) {
-    const bool exists = std::filesystem::exists(path);
-    throw ConfigError(path, 0, "", "", exists ? "cannot be read" : "no such file");
-  }
+  if (!in) throw ConfigError(path, 0, "", "", "cannot be read");
   std::stringstream text;
   text << in.rdbuf();
   return parse(text.str(), path);
 }
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxYamlBytes)
+    throw ConfigError(name, 0, "", "", "larger than " + std::to_string(kMaxYamlBytes) + " bytes");
+  check_flow_depth(text, name);
+  YAML::Node root;
   try {
-    return YamlNode(YAML::Load(text), name, "");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "", "YAML syntax error: " + e.msg);
   }
+  long visited = 0;
+  check_tree(root, name, "", 0, visited);
+  return YamlNode(root, name, "");
 }
 
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)

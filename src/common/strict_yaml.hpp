@@ -4,7 +4,10 @@
 // Every accessor names the file, the line and the dotted field path in the ConfigError it throws,
 // so "case1.yaml:12: field 'controllers.sofc.gamma' = 'abc': expected a number" is all a user needs.
 // Unknown keys are rejected by only_keys(): a misspelt key is an error, never silently ignored.
-// Non-finite numbers (.nan, .inf) are rejected by every numeric accessor.
+// Non-finite numbers (.nan, .inf) are rejected by every numeric accessor. Whole files are checked
+// on load: only regular files of at most kMaxYamlBytes are read (a device, FIFO or /dev/zero is
+// refused before it is opened), nesting is bounded by kMaxYamlDepth (checked before yaml-cpp's
+// recursive parser sees the text), mapping keys must be plain scalars and appear once.
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
@@ -17,6 +20,9 @@
 #include "common/config_error.hpp"
 
 namespace armbench {
+
+inline constexpr std::size_t kMaxYamlBytes = 4u << 20;  ///< the largest case file is a few kB
+inline constexpr int kMaxYamlDepth = 64;                ///< the deepest schema nests 5 levels
 
 class YamlNode {
  public:

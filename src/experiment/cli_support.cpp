@@ -1,6 +1,10 @@
 #include "experiment/cli_support.hpp"
 
+#include "common/config_error.hpp"
+
+#include <algorithm>
 #include <ostream>
+#include <string>
 #include <sstream>
 
 namespace armbench::experiment {
@@ -12,6 +16,21 @@ std::vector<std::string> split_list(const std::string& s) {
   while (std::getline(in, item, ','))
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+std::vector<std::string> parse_controller_list(const std::string& s) {
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = s.find(',', begin);
+    const std::string name = s.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (name.empty()) throw UsageError("--controllers '" + s + "': an empty controller name");
+    for (const std::string& n : names)
+      if (n == name) throw UsageError("--controllers '" + s + "': '" + name + "' is named twice");
+    names.push_back(name);
+    if (comma == std::string::npos) return names;
+    begin = comma + 1;
+  }
 }
 
 std::string join_command_line(int argc, const char* const* argv) {
@@ -31,15 +50,33 @@ std::vector<std::filesystem::path> case_input_paths(const CaseConfig& cfg,
 }
 
 int check_and_print_thresholds(const Thresholds& t, const std::string& case_name, const std::vector<MetricsRow>& rows,
-                               std::ostream& out) {
-  const std::vector<ThresholdCheck> checks = check_thresholds(t, case_name, rows);
+                               const std::vector<std::string>& controllers_run, std::ostream& out) {
+  std::vector<ThresholdCheck> checks;
+  std::size_t skipped = 0;
+  for (const ThresholdCheck& c : check_thresholds(t, case_name, rows)) {
+    if (std::find(controllers_run.begin(), controllers_run.end(), c.entry.controller) == controllers_run.end())
+      ++skipped;
+    else
+      checks.push_back(c);
+  }
+  if (checks.empty())
+    throw ConfigError(t.file, 0, "cases", case_name,
+                      "no bounds for this case and its controllers: the gate would check nothing");
   out << format_threshold_table(checks);
   int failed = 0;
   for (const ThresholdCheck& c : checks)
     if (!c.pass()) ++failed;
   out << case_name << ": " << (checks.size() - static_cast<std::size_t>(failed)) << "/" << checks.size()
-      << " bounds met\n";
+      << " bounds met";
+  if (skipped > 0) out << " (" << skipped << " bounds of controllers not run skipped)";
+  out << "\n";
   return failed;
+}
+
+void check_threshold_cases(const Thresholds& t, const std::vector<std::string>& known) {
+  for (const ThresholdEntry& e : t.entries)
+    if (std::find(known.begin(), known.end(), e.case_name) == known.end())
+      throw ConfigError(t.file, 0, "cases", e.case_name, "not a case of this run");
 }
 
 }  // namespace armbench::experiment

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,15 @@
 
 namespace armbench::experiment {
 
+/// A command-line mistake that CLI11 cannot see (exit 1, like its own parse errors).
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 std::vector<std::string> split_list(const std::string& comma_separated);
+/// --controllers: comma-separated names, none empty, none twice; UsageError otherwise.
+std::vector<std::string> parse_controller_list(const std::string& comma_separated);
 std::string join_command_line(int argc, const char* const* argv);
 
 /// Every file a run of `cfg` reads: the case file, the URDF, the actuator file and, when given,
@@ -22,9 +31,13 @@ std::string join_command_line(int argc, const char* const* argv);
 std::vector<std::filesystem::path> case_input_paths(const CaseConfig& cfg,
                                                     const std::optional<std::filesystem::path>& state_dir);
 
-/// Checks `rows` of `case_name` against the thresholds file; prints the table to `out`.
-/// Returns the number of failed bounds.
+/// Checks `rows` of `case_name` against the thresholds file; prints the table to `out`. Bounds of
+/// controllers that did not run (`run --controllers`) are skipped and counted; a missing row of a
+/// controller that ran fails. A thresholds file that checks nothing for this run is a ConfigError
+/// (the gate must never pass by checking nothing). Returns the number of failed bounds.
 int check_and_print_thresholds(const Thresholds& t, const std::string& case_name, const std::vector<MetricsRow>& rows,
-                               std::ostream& out);
+                               const std::vector<std::string>& controllers_run, std::ostream& out);
+/// ConfigError naming a case of `t` that is not in `known` (reproduce: case1..case3).
+void check_threshold_cases(const Thresholds& t, const std::vector<std::string>& known);
 
 }  // namespace armbench::experiment

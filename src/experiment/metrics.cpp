@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/config_error.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 
 namespace armbench::experiment {
@@ -22,11 +23,7 @@ struct ErrorStats {
   double rms(std::size_t n) const { return n == 0 ? 0.0 : std::sqrt(sum_sq / static_cast<double>(n)); }
 };
 
-std::string fixed(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
-}
+std::string fixed(double v) { return fixed6(v); }  // checked, never truncated (common/number_format.hpp)
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;
@@ -87,7 +84,8 @@ void write_metrics_csv(const std::filesystem::path& file, const std::vector<Metr
   if (!out) throw std::runtime_error("cannot write " + file.string());
   out << kMetricsHeader << "\n";
   for (const MetricsRow& r : rows) out << format_metrics_row(r) << "\n";
-  if (!out) throw std::runtime_error("error writing " + file.string());
+  out.close();
+  if (!out) throw std::runtime_error("error writing " + file.string() + " (disk full?)");
 }
 
 std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& file) {

@@ -4,26 +4,42 @@
 #include <cstdio>
 
 #include "common/strict_yaml.hpp"
+#include "control/controller_kinds.hpp"
 
 namespace armbench::experiment {
+
+namespace {
+bool is_metrics_channel(const std::string& c) {
+  for (const char* known : {"J1", "J2", "J3", "J4", "J5", "J6", "X", "Y", "Z"})
+    if (c == known) return true;
+  return false;
+}
+}  // namespace
 
 Thresholds load_thresholds(const std::filesystem::path& yaml) {
   const YamlNode root = YamlNode::load_file(yaml.string());
   root.only_keys({"margin", "floor", "cases"});
   Thresholds t;
+  t.file = yaml.string();
   t.margin = root.positive("margin");
   t.floor = root.non_negative("floor");
   const YamlNode cases = root.at("cases");
   for (const std::string& case_name : cases.keys()) {
     const YamlNode c = cases.at(case_name);
+    if (case_name.empty() || case_name.size() > kMaxCaseNameLength)
+      throw ConfigError(t.file, c.line(), "cases", case_name.substr(0, kMaxCaseNameLength),
+                        "a case name of 1.." + std::to_string(kMaxCaseNameLength) + " characters");
     for (const std::string& controller : c.keys()) {
       const YamlNode e = c.at(controller);
+      if (!control::parse_controller_kind(controller))
+        throw e.error("unknown controller '" + controller + "' (one of " + control::kind_names() + ")");
       e.only_keys({"cycle", "channels"});
       const long cycle = e.integer("cycle");
-      if (cycle < 1) throw e.at("cycle").error("must be >= 1");
+      if (cycle < 1 || cycle > 1000) throw e.at("cycle").error("must be an integer in 1..1000 (as in case files)");
       const YamlNode chans = e.at("channels");
       for (const std::string& channel : chans.keys()) {
         const YamlNode b = chans.at(channel);
+        if (!is_metrics_channel(channel)) throw b.error("unknown channel '" + channel + "' (J1..J6, X, Y, Z)");
         b.only_keys({"max", "rms"});
         t.entries.push_back(
             {case_name, controller, channel, static_cast<int>(cycle), b.non_negative("max"), b.non_negative("rms")});

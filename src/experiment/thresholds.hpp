@@ -7,7 +7,8 @@
 //   cases:
 //     case1:
 //       sofc: {cycle: 5, channels: {J1: {max: 0.1, rms: 0.02}, ...}}
-//   and the metrics.csv rows of a run.
+//   and the metrics.csv rows of a run. Unknown controllers (not a controller kind), channels (not
+//   J1..J6, X, Y, Z) and cycles outside 1..1000 are ConfigErrors naming file, line and field.
 // Output: one ThresholdCheck per bound (value, bound, pass), a printable table, and
 //         make_thresholds_yaml() which writes the file from an honest run.
 #include <filesystem>
@@ -25,7 +26,10 @@ struct ThresholdEntry {
   double max_bound = 0.0, rms_bound = 0.0;
 };
 
+inline constexpr std::size_t kMaxCaseNameLength = 64;
+
 struct Thresholds {
+  std::string file;  ///< where it was read from, for errors
   double margin = 1.5;
   double floor = 1e-3;
   std::vector<ThresholdEntry> entries;

@@ -1,17 +1,16 @@
 #include "experiment/timeseries_csv.hpp"
 
-#include <charconv>
 #include <fstream>
 #include <stdexcept>
+
+#include "common/number_format.hpp"
 
 namespace armbench::experiment {
 
 namespace {
 void append_fixed(std::string& line, double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
   line.push_back(',');
-  line.append(buf, res.ptr);
+  append_fixed6(line, v);  // checked (common/number_format.hpp)
 }
 }  // namespace
 
@@ -38,9 +37,7 @@ void write_timeseries_csv(const std::filesystem::path& file, const CycleRecord& 
   std::string line;
   for (std::size_t k = 0; k < r.size(); ++k) {
     line.clear();
-    char buf[64];
-    const auto res = std::to_chars(buf, buf + sizeof buf, r.t[k], std::chars_format::fixed, 6);
-    line.append(buf, res.ptr);
+    append_fixed6(line, r.t[k]);
     for (std::size_t j = 0; j < kNumJoints; ++j) {
       append_fixed(line, r.reference[k][j]);
       append_fixed(line, r.measured[k][j]);
@@ -62,7 +59,8 @@ void write_timeseries_csv(const std::filesystem::path& file, const CycleRecord& 
   std::ofstream out(file, std::ios::binary);
   if (!out) throw std::runtime_error("cannot write " + file.string());
   out << text;
-  if (!out) throw std::runtime_error("error writing " + file.string());
+  out.close();
+  if (!out) throw std::runtime_error("error writing " + file.string() + " (disk full?)");
 }
 
 }  // namespace armbench::experiment

@@ -5,7 +5,8 @@
 // Inputs : a CycleRecord.
 // Output : columns  t, then for J1..J6: J<i>_ref,J<i>_meas,J<i>_err,J<i>_u,J<i>_u_fuzzy,J<i>_u_net
 //          (mm or deg; volts), then for Cartesian cases X_ref,X_meas,X_err,Y_...,Z_... (tool, mm).
-//          Fixed "%.6f" formatting (std::to_chars), so identical runs give identical bytes.
+//          Fixed "%.6f" formatting (checked std::to_chars, common/number_format.hpp), so identical runs
+//          give identical bytes.
 #include <filesystem>
 #include <string>
 
