@@ -11,6 +11,7 @@
 #include "experiment/case_config.hpp"
 #include "experiment/case_runner.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/learned_state.hpp"
 #include "experiment/output_policy.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
@@ -68,7 +69,7 @@ std::function<int()> setup_run(CLI::App& root) {
     {  // the --out policy, before anything is written (output_policy.hpp)
       const experiment::CaseConfig cfg = experiment::load_case(args->case_file);
       std::vector<std::filesystem::path> inputs = experiment::case_input_paths(
-          cfg, o.initial_state_dir ? o.initial_state_dir : experiment::resolve_initial_state_dir(cfg, o.out));
+          cfg, experiment::initial_state_dir(cfg, o.out, o.initial_state_dir, false));
       inputs.emplace_back(args->check_thresholds);
       experiment::check_output_target(o.out, experiment::OutputKind::run, args->force, inputs);
     }
