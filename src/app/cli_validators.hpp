@@ -19,8 +19,11 @@ inline CLI::Validator finite_number() {
         double v = 0.0;
         const char* end = text.data() + text.size();
         const auto r = std::from_chars(text.data() + (text.starts_with('+') ? 1 : 0), end, v);
-        if (text.empty() || r.ec != std::errc() || r.ptr != end) return "'" + text + "' is not a number";
-        if (!std::isfinite(v) || std::abs(v) > 1e6) return "'" + text + "' is not a finite number within +-1e6";
+        const bool overflow = r.ec == std::errc::result_out_of_range && r.ptr == end;  // 1e400
+        if (!overflow && (text.empty() || r.ec != std::errc() || r.ptr != end))
+          return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
+        if (overflow) return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
+        if (!std::isfinite(v) || std::abs(v) > 1e6) return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
         return "";
       },
       "FINITE", "finite_number");

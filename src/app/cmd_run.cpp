@@ -31,6 +31,38 @@ struct RunArgs {
   int jobs = 2;
 };
 
+/// Every input and the --out policy, before the first simulation step (output_policy.hpp).
+void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
+                      const std::optional<experiment::Thresholds>& thresholds) {
+  const experiment::CaseConfig cfg = experiment::load_case(args.case_file);
+  std::vector<std::filesystem::path> inputs =
+      experiment::case_input_paths(cfg, experiment::initial_state_dir(cfg, o.out, o.initial_state_dir, false));
+  inputs.emplace_back(args.check_thresholds);
+  experiment::check_output_target(o.out, experiment::OutputKind::run, args.force, inputs);
+  if (thresholds) {
+    std::vector<std::string> names = o.controllers;
+    if (names.empty())
+      for (const auto& c : cfg.controllers) names.push_back(c.name);
+    experiment::check_thresholds_cover(*thresholds, cfg.name, names);
+  }
+}
+
+#ifdef ARMBENCH_HAVE_RENDER
+/// Renders the staged run directory; a failure is reported and keeps the numbers (exit 4).
+int render_run(const RunArgs& args, const std::filesystem::path& dir) {
+  try {
+    render::RenderOptions ro;
+    ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
+    const auto model = model::load_urdf(experiment::load_case(args.case_file).urdf.string());
+    render::write_case_renderings(model, dir, ro);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "armbench: error: rendering failed (numbers kept): " << e.what() << "\n";
+    return armbench::app::kExitRenderFailed;
+  }
+}
+#endif
+
 std::function<int()> setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
@@ -66,33 +98,18 @@ std::function<int()> setup_run(CLI::App& root) {
     o.command_line = "armbench run " + args->case_file + " --out " + args->out;
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
-    {  // the --out policy, before anything is written (output_policy.hpp)
-      const experiment::CaseConfig cfg = experiment::load_case(args->case_file);
-      std::vector<std::filesystem::path> inputs = experiment::case_input_paths(
-          cfg, experiment::initial_state_dir(cfg, o.out, o.initial_state_dir, false));
-      inputs.emplace_back(args->check_thresholds);
-      experiment::check_output_target(o.out, experiment::OutputKind::run, args->force, inputs);
-    }
+    check_run_inputs(*args, o, thresholds);
+    int render_status = 0;  // a failed rendering keeps every number but is not a success
+#ifdef ARMBENCH_HAVE_RENDER
+    if (!args->no_render)  // into the staged directory, so --out appears with its pictures or not at all
+      o.before_publish = [&](const std::filesystem::path& staged) { render_status = render_run(*args, staged); };
+#endif
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
     if (!args->quiet) {
       std::cerr << "[" << r.case_name << "] wrote " << r.dir.string() << ": simulated " << r.simulated_time_s
                 << " s in " << r.wall_time_s << " s wall (real-time factor "
                 << (r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0) << ")\n";
     }
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!args->no_render) {
-      try {
-        render::RenderOptions ro;
-        ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-        const auto model = model::load_urdf(experiment::load_case(args->case_file).urdf.string());
-        render::write_case_renderings(model, r.dir, ro);
-      } catch (const std::exception& e) {
-        std::cerr << "armbench: error: rendering failed (numbers kept): " << e.what() << "\n";
-        render_status = armbench::app::kExitRenderFailed;
-      }
-    }
-#endif
     if (thresholds) {
       std::vector<std::string> ran;
       for (const auto& [name, cycles] : r.reported_cycles) ran.push_back(name);

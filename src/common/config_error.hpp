@@ -27,7 +27,8 @@ class ConfigError : public std::runtime_error {
     if (line > 0) s.append(":").append(std::to_string(line));
     s.append(": ");
     if (!field.empty()) s.append("field '").append(field).append("'");
-    if (!value.empty()) s.append(" = '").append(value).append("'");
+    // A value is quoted at most 80 characters long (a 309-digit number or a huge key says enough).
+    if (!value.empty()) s.append(" = '").append(value.size() > 80 ? value.substr(0, 77) + "..." : value).append("'");
     if (!field.empty() || !value.empty()) s.append(": ");
     s.append(problem);
     return s;

@@ -1,5 +1,7 @@
 #include "common/strict_yaml.hpp"
 
+#include "common/input_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -71,18 +73,7 @@ void check_tree(const YAML::Node& n, const std::string& file, const std::string&
 }  // namespace
 
 YamlNode YamlNode::load_file(const std::string& path) {
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);  // before opening: a FIFO would block in open()
-  if (st.type() == std::filesystem::file_type::not_found) throw ConfigError(path, 0, "", "", "no such file");
-  if (!std::filesystem::is_regular_file(st))
-    throw ConfigError(path, 0, "", "", "not a regular file (a directory, device or FIFO is never read)");
-  if (std::filesystem::file_size(path, ec) > kMaxYamlBytes)
-    throw ConfigError(path, 0, "", "", "larger than " + std::to_string(kMaxYamlBytes) + " bytes");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "", "cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(read_input_file(path, kMaxYamlBytes), path);  // regular files only, size-capped
 }
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& name) {

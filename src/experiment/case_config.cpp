@@ -29,7 +29,29 @@ std::array<double, 3> point3(const YamlNode& n) {
   return {n[0].number(), n[1].number(), n[2].number()};
 }
 
-double positive_time(const YamlNode& parent, std::string_view key) { return parent.positive(key); }
+// Work limits (not physics): a case longer than this is a mistake, and would allocate without bound.
+constexpr double kMaxSegmentSeconds = 600.0;   // move_s, period_s, segment_s, hold_s
+constexpr double kMaxControlRateHz = 10000.0;  // the paper runs at 200 Hz
+constexpr double kMaxSamplesPerCycle = 1e6;    // about 80 MB of recorded time series per cycle
+constexpr double kMaxStepsPerSample = 1000.0;  // physics steps per control sample
+constexpr std::size_t kMaxCorners = 1000;
+
+double positive_time(const YamlNode& parent, std::string_view key) {
+  const double v = parent.positive(key);
+  if (v > kMaxSegmentSeconds)
+    throw parent.at(key).error("must be at most " + std::to_string(static_cast<int>(kMaxSegmentSeconds)) + " s");
+  return v;
+}
+
+double trajectory_seconds(const TrajectorySpec& s) {
+  switch (s.kind) {
+    case TrajectoryKind::JointSine: return s.period_s + s.hold_s;
+    case TrajectoryKind::PointToPoint: return s.move_s + s.hold_s;
+    case TrajectoryKind::Polyline:
+      return static_cast<double>(s.corners_mm.size() - (s.closed ? 0 : 1)) * s.segment_s + s.hold_s;
+  }
+  return 0.0;
+}
 
 int cycle_count(const YamlNode& parent, std::string_view key, int fallback, int minimum) {
   if (!parent.has(key)) return fallback;
@@ -67,7 +89,8 @@ TrajectorySpec load_trajectory(const YamlNode& t) {
     t.only_keys({"kind", "corners_mm", "closed", "segment_s", "hold_s"});
     s.kind = TrajectoryKind::Polyline;
     const YamlNode c = t.at("corners_mm");
-    if (!c.is_sequence() || c.size() < 2) throw c.error("expected at least two corners");
+    if (!c.is_sequence() || c.size() < 2 || c.size() > kMaxCorners)
+      throw c.error("expected 2.." + std::to_string(kMaxCorners) + " corners");
     for (const YamlNode& p : c.items()) s.corners_mm.push_back(point3(p));
     s.closed = t.boolean_or("closed", true);
     s.segment_s = positive_time(t, "segment_s");
@@ -75,6 +98,8 @@ TrajectorySpec load_trajectory(const YamlNode& t) {
     throw t.at("kind").error("unknown trajectory kind (joint_sine, point_to_point, polyline)");
   }
   s.hold_s = t.has("hold_s") ? t.non_negative("hold_s") : 0.0;
+  if (s.hold_s > kMaxSegmentSeconds)
+    throw t.at("hold_s").error("must be at most " + std::to_string(static_cast<int>(kMaxSegmentSeconds)) + " s");
   return s;
 }
 
@@ -97,8 +122,14 @@ void load_model_and_plant(const YamlNode& root, const fs::path& base, CaseConfig
   const YamlNode plant = root.at("plant");
   read_parameters(plant, plant::plant_options_schema(), c.plant);
   c.control_rate_hz = root.positive("control_rate_hz");
+  if (c.control_rate_hz > kMaxControlRateHz)
+    throw root.at("control_rate_hz").error("must be at most " + std::to_string(static_cast<int>(kMaxControlRateHz)) +
+                                           " Hz");
   // The physics step must divide the control period so the zero-order hold lasts whole steps.
   const double steps = 1.0 / (c.control_rate_hz * c.plant.physics_dt);
+  if (steps > kMaxStepsPerSample)
+    throw plant.at("physics_dt").error("more than " + std::to_string(static_cast<int>(kMaxStepsPerSample)) +
+                                       " physics steps per control sample (a work limit)");
   if (steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6)
     throw plant.at("physics_dt").error("must divide the control period 1/control_rate_hz into whole steps");
 }
@@ -143,8 +174,8 @@ CaseConfig load_case(const fs::path& yaml) {
   c.file = yaml;
   const fs::path base = yaml.parent_path().empty() ? fs::path(".") : yaml.parent_path();
   c.name = root.string("case");
-  if (c.name.empty() || c.name.find_first_of(",\"\n/") != std::string::npos)
-    throw root.at("case").error("must be a non-empty name without commas, quotes or slashes");
+  if (c.name.empty() || c.name.size() > 64 || c.name.find_first_of(",\"\n/") != std::string::npos)
+    throw root.at("case").error("must be a name of 1..64 characters without commas, quotes or slashes");
   c.description = root.string_or("description", "");
   load_model_and_plant(root, base, c);
   if (root.has("seed")) {
@@ -154,6 +185,9 @@ CaseConfig load_case(const fs::path& yaml) {
     c.seed = static_cast<std::uint64_t>(v);
   }
   c.trajectory = load_trajectory(root.at("trajectory"));
+  if (trajectory_seconds(c.trajectory) * c.control_rate_hz > kMaxSamplesPerCycle)
+    throw root.at("trajectory").error("more than " + std::to_string(static_cast<long>(kMaxSamplesPerCycle)) +
+                                      " control samples per cycle (a work limit: duration x control_rate_hz)");
   const int default_cycles = cycle_count(root, "cycles", 1, 1);
   if (root.has("initial_state_from")) {
     c.initial_state_from = root.string("initial_state_from");

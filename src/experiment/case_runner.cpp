@@ -245,6 +245,7 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   result.dir = opt.out;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_case_manifest(p, result, opt, staging.path());
+  if (opt.before_publish) opt.before_publish(staging.path());
   staging.commit();
   return result;
 }

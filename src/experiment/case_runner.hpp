@@ -15,6 +15,7 @@
 //          renamed on success: a failed run leaves no half-written <out>.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +38,9 @@ struct RunOptions {
   /// When `out` lies in a staging tree that will be published elsewhere (reproduce): paths under
   /// `staged_root` are recorded in the manifest as under `published_root`.
   std::filesystem::path staged_root, published_root;
+  /// Called with the staged directory, every number written, just before it is published (the
+  /// renderings of `armbench run`).
+  std::function<void(const std::filesystem::path& staged_dir)> before_publish;
 };
 
 struct CaseResult {

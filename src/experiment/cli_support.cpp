@@ -73,6 +73,15 @@ int check_and_print_thresholds(const Thresholds& t, const std::string& case_name
   return failed;
 }
 
+void check_thresholds_cover(const Thresholds& t, const std::string& case_name,
+                            const std::vector<std::string>& controllers) {
+  for (const ThresholdEntry& e : t.entries)
+    if (e.case_name == case_name && std::find(controllers.begin(), controllers.end(), e.controller) != controllers.end())
+      return;
+  throw ConfigError(t.file, 0, "cases", case_name,
+                    "no bounds for this case and its controllers: the gate would check nothing");
+}
+
 void check_threshold_cases(const Thresholds& t, const std::vector<std::string>& known) {
   for (const ThresholdEntry& e : t.entries)
     if (std::find(known.begin(), known.end(), e.case_name) == known.end())

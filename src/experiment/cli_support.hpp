@@ -37,6 +37,9 @@ std::vector<std::filesystem::path> case_input_paths(const CaseConfig& cfg,
 /// (the gate must never pass by checking nothing). Returns the number of failed bounds.
 int check_and_print_thresholds(const Thresholds& t, const std::string& case_name, const std::vector<MetricsRow>& rows,
                                const std::vector<std::string>& controllers_run, std::ostream& out);
+/// Before a run: ConfigError when `t` has no bound for `case_name` and any of `controllers`.
+void check_thresholds_cover(const Thresholds& t, const std::string& case_name,
+                            const std::vector<std::string>& controllers);
 /// ConfigError naming a case of `t` that is not in `known` (reproduce: case1..case3).
 void check_threshold_cases(const Thresholds& t, const std::vector<std::string>& known);
 

@@ -3,8 +3,32 @@
 #include <LinearMath/btScalar.h>
 
 #include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace armbench::experiment {
+
+namespace {
+
+// Divergence guard: a measured joint beyond this (mm for J1, deg for J2..J6; the joint ranges are
+// within +-1000) or non-finite means the physics blew up (e.g. an absurd mass or stiffness in the
+// model files); the run stops with an error instead of writing numbers of an exploded simulation.
+constexpr double kDivergedJointValue = 1e4;
+
+void check_not_diverged(const JointSample& measured, double t, const std::string& controller, int cycle) {
+  for (std::size_t j = 0; j < measured.size(); ++j) {
+    if (std::isfinite(measured[j]) && std::abs(measured[j]) <= kDivergedJointValue) continue;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "the simulation diverged: joint J%zu = %.6g %s at t = %.4f s (controller %s, cycle %d); "
+                  "check the masses, inertias and stiffnesses of the model files",
+                  j + 1, measured[j], j == 0 ? "mm" : "deg", t, controller.c_str(), cycle);
+    throw std::runtime_error(buf);
+  }
+}
+
+}  // namespace
 
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
                       const std::string& controller_name, int cycle) {
@@ -19,6 +43,7 @@ CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller,
   JointSample measured{}, command{}, fuzzy{}, network{};
   for (std::size_t k = 0; k < ref.size(); ++k) {
     plant.measured_positions(measured);
+    check_not_diverged(measured, ref.t[k], controller_name, cycle);
     controller.update(static_cast<std::int64_t>(k), ref.joints[k], measured, command);
     controller.last_command_parts(fuzzy, network);
     rec.t.push_back(ref.t[k]);

@@ -99,8 +99,9 @@ void add_transmission(params::Schema<AS>& s) {
   s.add(per_joint_field<AS, &A::stiffness>(
       {.key = "transmission.stiffness",
        .unit = "N m/rad",
-       .physical = params::positive(),
-       .source = "estimate: small reducers 2e3-5e3 N m/rad, ball screw ~1e7 N/m; J6 lowered for stability",
+       .physical = params::left_open(0.0, 1e9),
+       .source = "estimate: small reducers 2e3-5e3 N m/rad, ball screw ~1e7 N/m; J6 lowered for stability; "
+                 "bound: 100x the ball screw, beyond it the fixed physics step cannot integrate the spring",
        .meaning = "transmission stiffness at the joint",
        .unit_prismatic = "N/m",
        .required = true}));

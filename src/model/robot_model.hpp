@@ -6,7 +6,9 @@
 // Inputs : models/rvm1_slide.urdf, models/rvm1_slide.actuators.yaml
 // Outputs: RobotModel (links with inertia and visual/collision primitives, the six actuated joints
 //          J1..J6 in order, fixed joints), ActuatorSet (one ActuatorSpec per actuated joint).
-// Errors : ConfigError naming file, field (URDF element path or YAML key) and value.
+// Errors : ConfigError naming file, field (URDF element path or YAML key) and value. Only regular
+//          files are read (at most 16 MiB for a URDF), and XML nesting beyond 64 elements is refused
+//          before urdfdom parses (its recursive parser would overflow the stack).
 #include <Eigen/Geometry>
 #include <array>
 #include <string>

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "common/config_error.hpp"
+#include "common/input_file.hpp"
 #include "model/robot_model.hpp"
 
 namespace armbench::model {
@@ -31,6 +32,10 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   }
   std::string messages;
 };
+
+// A bound, not a reading: the RV-M1 arm weighs 19 kg (models/README.md), its slide carriage a few
+// kg; 1000 kg per link is far beyond anything on this robot, and 1e300 makes the physics diverge.
+constexpr double kMaxLinkMassKg = 1000.0;
 
 std::string num(double v) {
   std::ostringstream s;
@@ -86,6 +91,8 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
   const std::string field = "link[" + link.name + "]/inertial";
   if (!std::isfinite(link.mass)) throw ConfigError(file, 0, field + "/mass", num(link.mass), "mass must be finite");
   if (link.mass < 0.0) throw ConfigError(file, 0, field + "/mass", num(link.mass), "mass must be >= 0");
+  if (link.mass > kMaxLinkMassKg)
+    throw ConfigError(file, 0, field + "/mass", num(link.mass), "mass must be <= 1000 kg (the whole RV-M1 is 19 kg)");
   const Eigen::Matrix3d& I = link.inertia;
   if (!I.allFinite()) throw ConfigError(file, 0, field + "/inertia", "", "inertia entries must be finite");
   if (link.mass == 0.0) {
@@ -107,11 +114,41 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
 
 
 // The file's text parsed by urdfdom; a malformed file is a ConfigError quoting urdfdom's reason.
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;  // models/rvm1_slide.urdf is about 10 kB
+constexpr int kMaxUrdfDepth = 64;
+
+// Element nesting beyond kMaxUrdfDepth would overflow the stack of urdfdom's recursive XML
+// parser (TinyXML); counted on the text before it parses. Comments, declarations and CDATA are
+// skipped; "<a/>" does not nest.
+void check_xml_depth(const std::string& text, const std::string& path) {
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<' || i + 1 >= text.size()) continue;
+    const char next = text[i + 1];
+    if (next == '!' || next == '?') {
+      const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+      const std::size_t end = text.find(close, i + 2);
+      if (end == std::string::npos) return;  // unterminated: urdfdom reports it
+      for (std::size_t k = i; k < end; ++k) line += text[k] == '\n';
+      i = end;
+      continue;
+    }
+    if (next == '/') {
+      if (depth > 0) --depth;
+      continue;
+    }
+    const std::size_t end = text.find('>', i + 1);
+    if (end == std::string::npos) return;
+    if (text[end - 1] != '/' && ++depth > kMaxUrdfDepth)
+      throw ConfigError(path, line, "", "", "XML elements nested deeper than " + std::to_string(kMaxUrdfDepth) +
+                                                " levels (a URDF nests about 4)");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "", "cannot open the URDF file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  std::istringstream buffer(read_input_file(path, kMaxUrdfBytes));  // regular files only, size-capped
+  check_xml_depth(buffer.str(), path);
 
   // console_bridge's handler is process-global: serialise concurrent loads.
   static std::mutex console_mutex;

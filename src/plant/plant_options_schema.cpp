@@ -13,8 +13,9 @@ params::Schema<PO> build() {
   s.add(field<PO, &PO::physics_dt>(
       {.key = "physics_dt",
        .unit = "s",
-       .physical = params::left_open(0.0, 0.01),
-       .source = "estimate: 2 kHz under the 200 Hz controller; stability in models/README.md section 4",
+       .physical = params::closed(1e-5, 0.01),
+       .source = "estimate: 2 kHz under the 200 Hz controller; stability in models/README.md section 4; "
+                 "work limit: below 10 us a case runs for hours",
        .meaning = "fixed Bullet step; must divide the control period",
        .required = true}));
   s.add(field<PO, &PO::friction>({.key = "friction",
@@ -34,8 +35,9 @@ params::Schema<PO> build() {
   s.add(field<PO, &PO::encoder_noise_counts>(
       {.key = "encoder_noise_counts",
        .unit = "counts",
-       .physical = params::non_negative(),
-       .source = "the paper's encoders: quantization only (0)",
+       .physical = params::closed(0.0, 1000.0),
+       .source = "the paper's encoders: quantization only (0); bound: 1000 counts is already several "
+                 "degrees of noise on every joint (estimate)",
        .meaning = "standard deviation of Gaussian measurement noise added to the encoder counts"}));
   s.add(field<PO, &PO::noise_seed>({.key = "noise_seed",
                                     .unit = "",
