@@ -11,7 +11,6 @@
 //          picture is written (experiment/staging_dir.hpp): a failure leaves the old one as it was.
 // Errors : a missing CSV, a bad size, no GL context, an unwritable --out: RenderError, printed
 //          as "armbench: error: ..." with exit status 2.
-#ifdef ARMBENCH_HAVE_RENDER
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -167,8 +166,9 @@ std::function<int()> setup(CLI::App& root) {
   return [args] { return run_render(*args); };
 }
 
-const bool registered = register_command("render", setup);
 
 }  // namespace
+
+std::function<int()> add_render_command(CLI::App& root) { return setup(root); }
+
 }  // namespace armbench::app
-#endif  // ARMBENCH_HAVE_RENDER

@@ -1,10 +1,10 @@
 // `armbench reproduce --out results`: the paper's Cases 1-3 in order (src/experiment).
 #include <iostream>
 
+#include "app/case_pictures.hpp"
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <cstdio>
 #include <memory>
 
@@ -15,9 +15,6 @@
 #include "experiment/staging_dir.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
-#ifdef ARMBENCH_HAVE_RENDER
-#include "render/case_renderings.hpp"
-#endif
 
 namespace {
 
@@ -30,6 +27,57 @@ struct ReproduceArgs {
   int jobs = 2;
 };
 
+// The summary on stdout: simulated and wall time per case, then each claim's verdict.
+void print_summary(const experiment::ReproduceResult& r, int jobs) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
+                r.cases.size(), r.simulated_time_s, r.wall_time_s,
+                r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, jobs);
+  std::cout << line;
+  for (const auto& c : r.cases) {
+    std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
+                  c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
+                  c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
+    std::cout << line;
+  }
+  for (const auto& c : r.report.claims) {
+    std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
+              << " (" << c.numbers << ")\n";
+  }
+}
+
+// Every case's pictures; a failed rendering keeps every number but is not a success.
+int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  int status = 0;
+  for (const auto& c : r.cases) {
+    const int rc = armbench::app::render_case_pictures(
+        std::filesystem::path(a.experiments) / (c.case_name + ".yaml"), c.dir, c.case_name);
+    if (rc != 0) status = rc;
+  }
+  return status;
+}
+
+void write_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
+  std::vector<experiment::CaseMetrics> cm;
+  for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
+  experiment::write_file_atomically(a.write_thresholds, experiment::make_thresholds_yaml(cm, a.margin, a.floor));
+  std::cout << "wrote " << a.write_thresholds << "\n";
+}
+
+// The bounds table on stdout; the number of bounds exceeded.
+int check_thresholds(const experiment::Thresholds& thresholds, const experiment::ReproduceResult& r) {
+  int failed = 0;
+  for (const auto& c : r.cases)
+  {
+    std::vector<std::string> ran;
+    for (const auto& [name, cycles] : c.reported_cycles) ran.push_back(name);
+    failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, ran, std::cout);
+  }
+  if (failed > 0) std::cout << "regression: " << failed << " bound(s) exceeded\n";
+  return failed;
+}
+
 /// The --out policy (output_policy.hpp) with every case file and what it names as inputs.
 void check_reproduce_out(const ReproduceArgs& a) {
   std::vector<std::filesystem::path> inputs = {a.experiments, a.check_thresholds};
@@ -40,25 +88,28 @@ void check_reproduce_out(const ReproduceArgs& a) {
   experiment::check_output_target(a.out, experiment::OutputKind::reproduce, a.force, inputs);
 }
 
-#ifdef ARMBENCH_HAVE_RENDER
-/// Renders every staged case; a failure is reported and keeps the numbers (exit 4).
-int render_cases(const ReproduceArgs& a, const experiment::ReproduceResult& r) {
-  int status = 0;
-  for (const auto& c : r.cases) {
-    try {
-      const auto model = model::load_urdf(
-          experiment::load_case(std::filesystem::path(a.experiments) / (c.case_name + ".yaml")).urdf.string());
-      render::RenderOptions ro;
-      ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-      render::write_case_renderings(model, c.dir, ro);
-    } catch (const std::exception& e) {
-      std::cerr << "armbench: error: rendering " << c.case_name << " failed (numbers kept): " << e.what() << "\n";
-      status = armbench::app::kExitRenderFailed;
-    }
+int run_reproduce(const ReproduceArgs& a) {
+  std::optional<experiment::Thresholds> thresholds;
+  if (!a.check_thresholds.empty()) {
+    thresholds = experiment::load_thresholds(a.check_thresholds);
+    experiment::check_threshold_cases(*thresholds, {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
   }
-  return status;
+  check_reproduce_out(a);
+  experiment::ReproduceOptions o;
+  o.experiments_dir = a.experiments;
+  o.out = a.out;
+  o.quiet = a.quiet;
+  o.jobs = a.jobs;
+  o.command_line = "armbench reproduce --out " + a.out;
+  int render_status = 0;  // a failed rendering keeps every number but is not a success
+  experiment::BeforePublish render_staged;  // the pictures go into the staged tree, before it is published
+  if (!a.no_render) render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
+  const experiment::ReproduceResult r = experiment::run_reproduction(o, render_staged);
+  print_summary(r, a.jobs);
+  if (!a.write_thresholds.empty()) write_thresholds(r, a);
+  if (thresholds && check_thresholds(*thresholds, r) > 0) return armbench::app::kExitThresholdExceeded;
+  return render_status;
 }
-#endif
 
 std::function<int()> setup_reproduce(CLI::App& root) {
   auto a = std::make_shared<ReproduceArgs>();
@@ -70,7 +121,8 @@ std::function<int()> setup_reproduce(CLI::App& root) {
                   "previous reproduction's)");
   cmd->add_flag("--force", a->force, "replace --out when it holds a previous armbench reproduction");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
-  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(armbench::app::plain_integer(1, 64));
+  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")
+      ->check(armbench::app::plain_integer(1, 64));
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", a->no_render, "skip the stills / frames / video");
   cmd->add_option("--check-thresholds", a->check_thresholds,
@@ -80,65 +132,12 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   cmd->add_option("--margin", a->margin, "margin for --write-thresholds (default 1.5)")->check(CLI::PositiveNumber);
   cmd->add_option("--floor", a->floor, "smallest bound for --write-thresholds, mm or deg (default 0.001)")
       ->check(CLI::NonNegativeNumber);
-  return [a]() -> int {
-    std::optional<experiment::Thresholds> thresholds;
-    if (!a->check_thresholds.empty()) {
-      thresholds = experiment::load_thresholds(a->check_thresholds);
-      experiment::check_threshold_cases(*thresholds, {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
-    }
-    check_reproduce_out(*a);
-    experiment::ReproduceOptions o;
-    o.experiments_dir = a->experiments;
-    o.out = a->out;
-    o.quiet = a->quiet;
-    o.jobs = a->jobs;
-    o.command_line = "armbench reproduce --out " + a->out;
-    int render_status = 0;  // a failed rendering keeps every number but is not a success
-    experiment::BeforePublish render_staged;
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!a->no_render)
-      render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(*a, staged); };
-#endif
-    const experiment::ReproduceResult r = experiment::run_reproduction(o, render_staged);
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "reproduce: %zu cases, %.1f s simulated in %.2f s wall (real-time factor %.1f), %d jobs\n",
-                  r.cases.size(), r.simulated_time_s, r.wall_time_s,
-                  r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0, a->jobs);
-    std::cout << line;
-    for (const auto& c : r.cases) {
-      std::snprintf(line, sizeof line, "  %s: %.1f s simulated in %.2f s wall (real-time factor %.1f) -> %s\n",
-                    c.case_name.c_str(), c.simulated_time_s, c.wall_time_s,
-                    c.wall_time_s > 0 ? c.simulated_time_s / c.wall_time_s : 0.0, c.dir.string().c_str());
-      std::cout << line;
-    }
-    for (const auto& c : r.report.claims) {
-      std::cout << "claim " << c.id << ": " << (c.evaluated ? (c.holds ? "holds" : "does not hold") : "not evaluated")
-                << " (" << c.numbers << ")\n";
-    }
-    if (!a->write_thresholds.empty()) {
-      std::vector<experiment::CaseMetrics> cm;
-      for (const auto& c : r.cases) cm.push_back({c.case_name, c.rows, c.reported_cycles});
-      experiment::write_file_atomically(a->write_thresholds, experiment::make_thresholds_yaml(cm, a->margin, a->floor));
-      std::cout << "wrote " << a->write_thresholds << "\n";
-    }
-    if (thresholds) {
-      int failed = 0;
-      for (const auto& c : r.cases) {
-        std::vector<std::string> ran;
-        for (const auto& [name, cycles] : c.reported_cycles) ran.push_back(name);
-        failed += experiment::check_and_print_thresholds(*thresholds, c.case_name, c.rows, ran, std::cout);
-      }
-      if (failed > 0) {
-        std::cout << "regression: " << failed << " bound(s) exceeded\n";
-        return armbench::app::kExitThresholdExceeded;
-      }
-    }
-    return render_status;
-  };
+  return [a]() -> int { return run_reproduce(*a); };
 }
 
-const bool registered = armbench::app::register_command("reproduce", setup_reproduce);
 
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_reproduce_command(CLI::App& root) { return setup_reproduce(root); }
+}  // namespace armbench::app

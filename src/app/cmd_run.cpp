@@ -1,10 +1,10 @@
 // `armbench run CASE.yaml --out DIR`: one case of the paper on the simulator (src/experiment).
 #include <iostream>
 
+#include "app/case_pictures.hpp"
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include <limits>
 #include <memory>
 
@@ -15,9 +15,6 @@
 #include "experiment/output_policy.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
-#ifdef ARMBENCH_HAVE_RENDER
-#include "render/case_renderings.hpp"
-#endif
 
 namespace {
 
@@ -47,22 +44,6 @@ void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
   }
 }
 
-#ifdef ARMBENCH_HAVE_RENDER
-/// Renders the staged run directory; a failure is reported and keeps the numbers (exit 4).
-int render_run(const RunArgs& args, const std::filesystem::path& dir) {
-  try {
-    render::RenderOptions ro;
-    ro.controller.clear();  // sfrbfnc when it ran, else the first controller present
-    const auto model = model::load_urdf(experiment::load_case(args.case_file).urdf.string());
-    render::write_case_renderings(model, dir, ro);
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "armbench: error: rendering failed (numbers kept): " << e.what() << "\n";
-    return armbench::app::kExitRenderFailed;
-  }
-}
-#endif
-
 std::function<int()> setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
@@ -82,7 +63,8 @@ std::function<int()> setup_run(CLI::App& root) {
                   "directory with learned_<controller>.txt (overrides initial_state_from)");
   cmd->add_option("--check-thresholds", args->check_thresholds,
                   "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
-  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")->check(armbench::app::plain_integer(1, 64));
+  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")
+      ->check(armbench::app::plain_integer(1, 64));
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", args->no_render, "skip the stills / frames / video");
   return [args, controllers_option]() -> int {
@@ -100,10 +82,10 @@ std::function<int()> setup_run(CLI::App& root) {
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
     check_run_inputs(*args, o, thresholds);
     int render_status = 0;  // a failed rendering keeps every number but is not a success
-#ifdef ARMBENCH_HAVE_RENDER
-    if (!args->no_render)  // into the staged directory, so --out appears with its pictures or not at all
-      o.before_publish = [&](const std::filesystem::path& staged) { render_status = render_run(*args, staged); };
-#endif
+    if (!args->no_render)   // into the staged directory: --out appears with its pictures or not at all
+      o.before_publish = [&](const std::filesystem::path& staged) {
+        render_status = armbench::app::render_case_pictures(args->case_file, staged, "");
+      };
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
     if (!args->quiet) {
       std::cerr << "[" << r.case_name << "] wrote " << r.dir.string() << ": simulated " << r.simulated_time_s
@@ -120,7 +102,9 @@ std::function<int()> setup_run(CLI::App& root) {
   };
 }
 
-const bool registered = armbench::app::register_command("run", setup_run);
 
 }  // namespace
-#endif
+
+namespace armbench::app {
+std::function<int()> add_run_command(CLI::App& root) { return setup_run(root); }
+}  // namespace armbench::app

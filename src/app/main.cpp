@@ -1,6 +1,5 @@
-// armbench: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and
-// registers itself in the command registry; main only parses and dispatches.
-#include <algorithm>
+// armbench: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and is
+// listed in all_commands(); main only parses and dispatches.
 #include <exception>
 #include <iostream>
 #include <map>
@@ -8,21 +7,23 @@
 #include <string>
 
 #include "app/command_registry.hpp"
-#ifdef ARMBENCH_HAVE_EXPERIMENT
 #include "experiment/cli_support.hpp"
 #include "experiment/staging_dir.hpp"
-#endif
 
 namespace armbench::app {
 
-std::vector<CommandEntry>& command_registry() {
-  static std::vector<CommandEntry> registry;
-  return registry;
-}
-
-bool register_command(std::string name, CommandSetup setup) {
-  command_registry().push_back({std::move(name), std::move(setup)});
-  return true;
+std::vector<CommandEntry> all_commands() {
+  return {
+      {"fk", add_fk_command},
+      {"ik", add_ik_command},
+      {"model", add_model_command},
+      {"params", add_params_command},
+#ifdef ARMBENCH_HAVE_RENDER
+      {"render", add_render_command},
+#endif
+      {"reproduce", add_reproduce_command},
+      {"run", add_run_command},
+  };
 }
 
 namespace {
@@ -49,9 +50,7 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   root.set_version_flag("--version", std::string("armbench 0.1.0"));
 
-  auto entries = command_registry();
-  std::sort(entries.begin(), entries.end(),
-            [](const CommandEntry& a, const CommandEntry& b) { return a.name < b.name; });
+  const std::vector<CommandEntry> entries = all_commands();
   std::map<CLI::App*, std::function<int()>> runners;
   for (const CommandEntry& e : entries) {
     const std::size_t before = root.get_subcommands({}).size();
@@ -60,10 +59,8 @@ int main(int argc, char** argv) {
     if (subs.size() > before) runners[subs.back()] = std::move(run);
   }
 
-#ifdef ARMBENCH_HAVE_EXPERIMENT
   // SIGINT/SIGTERM/SIGHUP remove half-written staging directories (experiment/staging_dir.hpp).
   armbench::experiment::install_staging_cleanup_on_signals();
-#endif
   if (const int code = check_subcommand_name(argc, argv, entries)) return code;
   try {
     root.parse(argc, argv);
@@ -75,11 +72,9 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
-#ifdef ARMBENCH_HAVE_EXPERIMENT
   } catch (const armbench::experiment::UsageError& e) {
     std::cerr << "armbench: error: " << e.what() << "\n";
     return kExitUsage;
-#endif
   } catch (const std::bad_alloc&) {
     std::cerr << "armbench: error: out of memory (an input asks for more work than this machine holds)\n";
     return kExitError;

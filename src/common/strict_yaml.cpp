@@ -21,31 +21,30 @@ int mark_line(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().li
 /// recursive parser of yaml-cpp run out of stack; found before it parses.
 void check_flow_depth(const std::string& text, const std::string& name) {
   int depth = 0, line = 1;
-  char quote = 0;
+  char quote = 0;  // the open quote character, or 0
   bool comment = false;
   for (char c : text) {
     if (c == '\n') {
       ++line;
       comment = false;
       quote = 0;  // an apostrophe of a plain scalar ("Lian's") must not hide the next lines
+    } else if (comment || (quote && c != quote)) {
       continue;
-    }
-    if (comment) continue;
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'') quote = c;
-    else if (c == '#') comment = true;
-    else if (c == '[' || c == '{') {
+    } else if (quote) {
+      quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      comment = true;
+    } else if (c == '[' || c == '{') {
       if (++depth > kMaxYamlDepth)
         throw ConfigError(name, line, "", "", "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels");
-    } else if ((c == ']' || c == '}') && depth > 0) --depth;
+    } else if (c == ']' || c == '}') {
+      depth = depth > 0 ? depth - 1 : 0;
+    }
   }
 }
 
-/// Mapping keys must be plain scalars, each at most once (yaml-cpp keeps the first of a duplicate
-/// silently); nesting, also by indentation, is bounded.
 constexpr long kMaxYamlNodes = 1'000'000;  // aliases can make a small text a huge tree
 
 void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth, long& visited) {

@@ -28,6 +28,12 @@ inline constexpr std::string_view kPaperComparisonFileName = "paper_comparison.c
 inline constexpr std::string_view kClaimsFileName = "claims.csv";
 inline constexpr std::string_view kResultsReadmeFileName = "README.md";
 
+// ---- the readings comparison (armbench readings, results/readings/) ----
+inline constexpr std::string_view kReadingsCsvFileName = "readings.csv";
+inline constexpr std::string_view kReadingsMarkdownFileName = "readings.md";
+/// network_<reading>_<candidate>.csv: the traced candidates' network per sample (scripts/plot_readings).
+inline constexpr std::string_view kReadingsTracePrefix = "network_";
+
 /// learned_<controller>.txt: the learned state after the reported cycle (what later cases load).
 std::string learned_state_file_name(const std::string& controller);
 /// learned_<controller>_final.txt: after the last cycle of a long run.
@@ -43,6 +49,14 @@ std::optional<int> timeseries_cycle(const std::string& file_name, const std::str
 inline constexpr const char* kMetricsHeader =
     "case,controller,cycle,channel,unit,max_abs_error,rms_error,control_tv,control_max_abs";
 inline constexpr std::size_t kMetricsColumns = 9;
+
+// ---- paper_comparison.csv, claims.csv (armbench reproduce) ----
+inline constexpr const char* kPaperComparisonHeader = "case,channel,unit,controller,metric,paper,ours,ratio";
+inline constexpr const char* kClaimsHeader = "claim,statement,result,numbers";
+
+// ---- armbench-rt: timing.csv, timing_cycles.csv ----
+inline constexpr const char* kTimingHeader = "quantity,unit,samples,mean,std,min,max,p99,overruns";
+inline constexpr const char* kTimingCyclesHeader = "cycle,t_wake_s,period_us,wake_latency_us,execution_us,overrun";
 
 // ---- timeseries_<controller>_c<cycle>.csv ----
 inline constexpr std::string_view kTimeColumn = "t";

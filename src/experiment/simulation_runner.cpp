@@ -31,7 +31,7 @@ void check_not_diverged(const JointSample& measured, double t, const std::string
 }  // namespace
 
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
-                      const std::string& controller_name, int cycle) {
+                      const std::string& controller_name, int cycle, const SampleObserver& observer) {
   CycleRecord rec;
   rec.controller = controller_name;
   rec.cycle = cycle;
@@ -46,6 +46,7 @@ CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller,
     check_not_diverged(measured, ref.t[k], controller_name, cycle);
     controller.update(static_cast<std::int64_t>(k), ref.joints[k], measured, command);
     controller.last_command_parts(fuzzy, network);
+    if (observer) observer(k);
     rec.t.push_back(ref.t[k]);
     rec.reference.push_back(ref.joints[k]);
     rec.measured.push_back(measured);

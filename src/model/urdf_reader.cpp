@@ -120,29 +120,36 @@ constexpr int kMaxUrdfDepth = 64;
 // Element nesting beyond kMaxUrdfDepth would overflow the stack of urdfdom's recursive XML
 // parser (TinyXML); counted on the text before it parses. Comments, declarations and CDATA are
 // skipped; "<a/>" does not nest.
+enum class XmlTag { open, close, self_closing, markup, unterminated };
+
+// The tag starting with '<' at `i` and where it ends (comments, CDATA, declarations are markup).
+XmlTag classify_tag(const std::string& text, std::size_t i, std::size_t& end) {
+  const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+  if (next == '!' || next == '?') {
+    const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+    end = text.find(close, i + 2);
+    return end == std::string::npos ? XmlTag::unterminated : XmlTag::markup;
+  }
+  end = text.find('>', i + 1);
+  if (end == std::string::npos) return XmlTag::unterminated;
+  if (next == '/') return XmlTag::close;
+  return text[end - 1] == '/' ? XmlTag::self_closing : XmlTag::open;
+}
+
 void check_xml_depth(const std::string& text, const std::string& path) {
   int depth = 0, line = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] == '\n') ++line;
-    if (text[i] != '<' || i + 1 >= text.size()) continue;
-    const char next = text[i + 1];
-    if (next == '!' || next == '?') {
-      const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
-      const std::size_t end = text.find(close, i + 2);
-      if (end == std::string::npos) return;  // unterminated: urdfdom reports it
-      for (std::size_t k = i; k < end; ++k) line += text[k] == '\n';
-      i = end;
-      continue;
-    }
-    if (next == '/') {
-      if (depth > 0) --depth;
-      continue;
-    }
-    const std::size_t end = text.find('>', i + 1);
-    if (end == std::string::npos) return;
-    if (text[end - 1] != '/' && ++depth > kMaxUrdfDepth)
+    if (text[i] != '<') continue;
+    std::size_t end = 0;
+    const XmlTag tag = classify_tag(text, i, end);
+    if (tag == XmlTag::unterminated) return;  // urdfdom reports it
+    if (tag == XmlTag::close && depth > 0) --depth;
+    if (tag == XmlTag::open && ++depth > kMaxUrdfDepth)
       throw ConfigError(path, line, "", "", "XML elements nested deeper than " + std::to_string(kMaxUrdfDepth) +
                                                 " levels (a URDF nests about 4)");
+    for (std::size_t k = i + 1; k < end; ++k) line += text[k] == '\n';
+    i = end;
   }
 }
 
