@@ -62,12 +62,14 @@ left=$(cd "$scratch" && ls -A | grep -v -x out || true)
 
 # SIGTERM and SIGINT: the staging directory is removed before the process dies.
 for sig in TERM INT; do
-  "$exe" run "$src/experiments/case1.yaml" --out "$scratch/run_$sig" --controllers sofc --quiet --no-render &
+  mkdir -p "$scratch.runs"  # not beside --out of the reproductions: check_out lists that directory
+  rm -rf "$scratch.runs/run_$sig"
+  "$exe" run "$src/experiments/case1.yaml" --out "$scratch.runs/run_$sig" --controllers sofc --quiet --no-render &
   pid=$!
   sleep "$(frac 0.16)"
   kill -$sig $pid 2>/dev/null || true
   wait $pid 2>/dev/null && echo "(run finished before SIG$sig)"
-  if ls -A "$scratch" | grep -q "^run_$sig\.tmp-"; then fail "SIG$sig left a staging directory"; fi
+  if ls -A "$scratch.runs" | grep -q "^run_$sig\.tmp-"; then fail "SIG$sig left a staging directory"; fi
   "${repro[@]}" --out "$out" --force >/dev/null 2>&1 &
   pid=$!
   sleep "$(frac 0.33)"
