@@ -9,6 +9,7 @@ add_executable(armbench
   cmd_ik.cpp
   cmd_model.cpp
   cmd_params.cpp
+  cmd_readings.cpp
   cmd_reproduce.cpp
   cmd_run.cpp)
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -21,5 +22,7 @@ if(ARMBENCH_BUILD_RENDER)
 endif()
 # Keep the output at build/<preset>/armbench as the README promises.
 set_target_properties(armbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `armbench --version` prints the version every manifest records (experiment/provenance.cpp).
+target_compile_definitions(armbench PRIVATE ARMBENCH_VERSION="${PROJECT_VERSION}")
 install(TARGETS armbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/man/armbench.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)  # armbench(1)

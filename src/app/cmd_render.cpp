@@ -23,6 +23,7 @@
 
 #include "app/command_registry.hpp"
 #include "experiment/output_policy.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
 #include "model/robot_model.hpp"
 #include "render/case_renderings.hpp"
@@ -37,7 +38,6 @@ struct RenderArgs {
                                  model = "models/rvm1_slide.urdf";
   std::optional<int> cycle;
   double fps = 25.0;
-  double magnify = 50.0;
   bool reference = false, no_video = false, force = false;
 };
 
@@ -79,11 +79,12 @@ int run_render(const RenderArgs& a) {
   experiment::StagingDir staging(a.out_dir);
   const int status = render_into(a, staging.path().string());
   nlohmann::json manifest;
-  manifest["armbench_output"] = "render";  // what the --out policy recognises
+  manifest["tool"] = "armbench";  // the identification of every armbench manifest (manifest.hpp)
+  manifest["armbench_output"] = "render";  // which kind, for the --out policy
   manifest["case"] = a.case_dir;
   manifest["controller"] = a.controller;
   manifest["model"] = a.model;
-  experiment::write_file_atomically(staging.path() / "manifest.json", manifest.dump(2) + "\n");
+  experiment::write_file_atomically(staging.path() / experiment::kManifestFileName, manifest.dump(2) + "\n");
   staging.commit();
   return status;
 }
@@ -96,7 +97,6 @@ int render_into(const RenderArgs& a, const std::string& out_dir) {
   opt.cycle = a.cycle;
   opt.pose_from_reference = a.reference;
   opt.frame_rate = a.fps;
-  opt.deviation_magnification = a.magnify;
   opt.video = !a.no_video;
   opt.out_dir = out_dir;
   model::RobotModel robot_model;
@@ -138,7 +138,7 @@ int render_into(const RenderArgs& a, const std::string& out_dir) {
 std::function<int()> setup(CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub =
-      root.add_subcommand("render", "Render stills, frames, an MP4 and the Case 3 path figure of a recorded run");
+      root.add_subcommand("render", "Render stills, frames and an MP4 of a recorded run (Fig. 10(b) is scripts/plot's)");
   sub->add_option("--case", args->case_dir, "case run directory holding timeseries_<controller>_c<cycle>.csv")
       ->required();
   sub->add_option("--out", args->out_dir,
@@ -156,9 +156,6 @@ std::function<int()> setup(CLI::App& root) {
   sub->add_option("--size", args->size, "image size WxH in pixels")->capture_default_str();
   sub->add_option("--model", args->model, "URDF of the robot")->capture_default_str();
   sub->add_option("--fps", args->fps, "frames per simulated second of the frame sequence")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub->add_option("--magnify", args->magnify, "magnification of the tool-path deviation in square_paths.png")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_flag("--reference", args->reference, "pose the robot at the reference instead of the measured joints");

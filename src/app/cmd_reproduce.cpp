@@ -51,8 +51,8 @@ void print_summary(const experiment::ReproduceResult& r, int jobs) {
 int render_cases(const experiment::ReproduceResult& r, const ReproduceArgs& a) {
   int status = 0;
   for (const auto& c : r.cases) {
-    const int rc = armbench::app::render_case_pictures(
-        std::filesystem::path(a.experiments) / (c.case_name + ".yaml"), c.dir, c.case_name);
+    const int rc = armbench::app::render_case_pictures(std::filesystem::path(a.experiments) / (c.case_name + ".yaml"),
+                                                       c.dir, c.case_name, !a.quiet);
     if (rc != 0) status = rc;
   }
   return status;
@@ -100,7 +100,7 @@ int run_reproduce(const ReproduceArgs& a) {
   o.out = a.out;
   o.quiet = a.quiet;
   o.jobs = a.jobs;
-  o.command_line = "armbench reproduce --out " + a.out;
+  o.argv = armbench::app::invocation_argv();
   int render_status = 0;  // a failed rendering keeps every number but is not a success
   experiment::BeforePublish render_staged;  // the pictures go into the staged tree, before it is published
   if (!a.no_render) render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
@@ -134,7 +134,6 @@ std::function<int()> setup_reproduce(CLI::App& root) {
       ->check(CLI::NonNegativeNumber);
   return [a]() -> int { return run_reproduce(*a); };
 }
-
 
 }  // namespace
 

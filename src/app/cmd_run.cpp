@@ -77,14 +77,14 @@ std::function<int()> setup_run(CLI::App& root) {
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
     o.quiet = args->quiet;
     o.jobs = args->jobs;
-    o.command_line = "armbench run " + args->case_file + " --out " + args->out;
+    o.argv = armbench::app::invocation_argv();
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
     check_run_inputs(*args, o, thresholds);
     int render_status = 0;  // a failed rendering keeps every number but is not a success
     if (!args->no_render)   // into the staged directory: --out appears with its pictures or not at all
       o.before_publish = [&](const std::filesystem::path& staged) {
-        render_status = armbench::app::render_case_pictures(args->case_file, staged, "");
+        render_status = armbench::app::render_case_pictures(args->case_file, staged, "", !args->quiet);
       };
     const experiment::CaseResult r = experiment::run_case(args->case_file, o);
     if (!args->quiet) {
@@ -101,7 +101,6 @@ std::function<int()> setup_run(CLI::App& root) {
     return render_status;
   };
 }
-
 
 }  // namespace
 

@@ -10,6 +10,10 @@
 #include "experiment/cli_support.hpp"
 #include "experiment/staging_dir.hpp"
 
+#ifndef ARMBENCH_VERSION
+#define ARMBENCH_VERSION "unknown"
+#endif
+
 namespace armbench::app {
 
 std::vector<CommandEntry> all_commands() {
@@ -18,6 +22,7 @@ std::vector<CommandEntry> all_commands() {
       {"ik", add_ik_command},
       {"model", add_model_command},
       {"params", add_params_command},
+      {"readings", add_readings_command},
 #ifdef ARMBENCH_HAVE_RENDER
       {"render", add_render_command},
 #endif
@@ -40,7 +45,14 @@ int check_subcommand_name(int argc, char** argv, const std::vector<CommandEntry>
   return kExitUsage;
 }
 
+std::vector<std::string>& argv_storage() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+
 }  // namespace
+
+const std::vector<std::string>& invocation_argv() { return argv_storage(); }
 
 }  // namespace armbench::app
 
@@ -48,7 +60,9 @@ int main(int argc, char** argv) {
   using namespace armbench::app;
   CLI::App root{"armbench: a testbed for learning robot controllers on a simulated RV-M1 with slide"};
   root.require_subcommand(1);
-  root.set_version_flag("--version", std::string("armbench 0.1.0"));
+  argv_storage().assign(argv, argv + argc);
+  // The same version as every manifest's "armbench_version" (CMake's PROJECT_VERSION).
+  root.set_version_flag("--version", std::string("armbench ") + ARMBENCH_VERSION);
 
   const std::vector<CommandEntry> entries = all_commands();
   std::map<CLI::App*, std::function<int()>> runners;

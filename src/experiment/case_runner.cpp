@@ -16,6 +16,7 @@
 #include "experiment/learned_state.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/resolved_config.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
@@ -72,7 +73,8 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   std::string s;
   char buf[64];
   for (std::size_t j = 0; j < kNumPaperJoints; ++j) {
-    std::snprintf(buf, sizeof buf, "%s%s %.4f", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error);
+    std::snprintf(buf, sizeof buf, "%s%s %.4f %s", j ? ", " : "", m[j].channel.c_str(), m[j].rms_error,
+                  m[j].unit.c_str());
     s += buf;
   }
   return s;
@@ -86,8 +88,7 @@ std::string published(const RunOptions& opt, const fs::path& p) {
 }
 
 // The case's controllers, or those named by --controllers, with --cycles applied.
-std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml,
-                                              const RunOptions& opt) {
+std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml, const RunOptions& opt) {
   std::vector<ControllerRun> selected;
   if (opt.controllers.empty()) selected = cfg.controllers;
   for (const std::string& name : opt.controllers) {
@@ -173,6 +174,7 @@ void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progre
     worker();
   } else {
     std::vector<std::thread> threads;
+    threads.reserve(static_cast<std::size_t>(nthreads));
     for (int t = 0; t < nthreads; ++t) threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
   }
@@ -188,7 +190,8 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
     result.reported_cycles[j.run->name] = j.run->cycles;
     for (const CycleRecord& rec : j.cycles) {
       write_timeseries_csv(dir / timeseries_file_name(rec.controller, rec.cycle), rec);
-      const auto rows = compute_metrics(p.cfg.name, rec);
+      std::vector<MetricsRow> rows = compute_metrics(p.cfg.name, rec);
+      for (MetricsRow& row : rows) row.reported = rec.cycle == j.run->cycles;
       result.rows.insert(result.rows.end(), rows.begin(), rows.end());
       result.simulated_time_s += p.ref.duration();
     }
@@ -210,7 +213,8 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   mi.simulated_time_s = result.simulated_time_s;
   mi.extra_versions["bullet (btGetVersion)"] = bullet_runtime_version();
   for (const Job& j : p.jobs) mi.controllers.push_back(j.run->name);
-  mi.command_line = opt.command_line;
+  mi.argv = opt.argv;
+  mi.resolved_configuration = resolved_configuration(p.cfg, p.selected, p.actuators);
   nlohmann::json manifest = make_manifest(mi);
   manifest["armbench_output"] = "run";  // what the --out policy recognises (output_policy.hpp)
   manifest["reported_cycles"] = result.reported_cycles;

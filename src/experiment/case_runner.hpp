@@ -34,7 +34,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
   bool quiet = false;
   int jobs = 2;
-  std::string command_line;
+  std::vector<std::string> argv;  ///< the program's argv as given, recorded in manifest.json
   /// When `out` lies in a staging tree that will be published elsewhere (reproduce): paths under
   /// `staged_root` are recorded in the manifest as under `published_root`.
   std::filesystem::path staged_root, published_root;

@@ -24,7 +24,8 @@ class UsageError : public std::invalid_argument {
 std::vector<std::string> split_list(const std::string& comma_separated);
 /// --controllers: comma-separated names, none empty, none twice; UsageError otherwise.
 std::vector<std::string> parse_controller_list(const std::string& comma_separated);
-std::string join_command_line(int argc, const char* const* argv);
+/// argv as one line a POSIX shell reads back to the same argv (arguments quoted where needed).
+std::string join_command_line(const std::vector<std::string>& argv);
 
 /// Every file a run of `cfg` reads: the case file, the URDF, the actuator file and, when given,
 /// the learned-state directory (for the --out policy: none of them may lie inside --out).

@@ -1,13 +1,16 @@
 #include "experiment/manifest.hpp"
 
-#include <openssl/evp.h>
+#include <openssl/crypto.h>
 
 #include <Eigen/Core>
-#include <array>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
-#include <memory>
+#include <sstream>
 #include <stdexcept>
+
+#include "experiment/cli_support.hpp"
+#include "experiment/provenance.hpp"
 
 #ifndef ARMBENCH_SOURCE_DIR
 #define ARMBENCH_SOURCE_DIR "."
@@ -25,41 +28,13 @@
 namespace armbench::experiment {
 
 std::string sha256_file(const std::filesystem::path& file) {
+  // The inputs are small text files (case YAML, URDF, actuators, learned state): read whole.
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + file.string() + " to hash it");
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("OpenSSL SHA-256 initialisation failed");
-  std::array<char, 65536> buf{};
-  while (in) {
-    in.read(buf.data(), buf.size());
-    const std::streamsize n = in.gcount();
-    if (n > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(n)) != 1)
-      throw std::runtime_error("OpenSSL SHA-256 update failed");
-  }
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("OpenSSL SHA-256 failed");
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < len; ++i) {
-    hex.push_back(kHex[md[i] >> 4]);
-    hex.push_back(kHex[md[i] & 0xF]);
-  }
-  return hex;
-}
-
-std::string git_commit(const std::filesystem::path& dir) {
-  const std::string cmd = "git -C '" + dir.string() + "' rev-parse HEAD 2>/dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return "unknown";
-  char buf[128] = {0};
-  std::string out;
-  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
-  const int rc = ::pclose(p);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  if (rc != 0 || out.size() != 40) return "unknown";
-  return out;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("error reading " + file.string() + " to hash it");
+  return sha256_bytes(bytes.str());
 }
 
 std::map<std::string, std::string> build_library_versions() {
@@ -76,10 +51,27 @@ std::map<std::string, std::string> build_library_versions() {
   };
 }
 
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
 nlohmann::json make_manifest(const ManifestInputs& in) {
   nlohmann::json j;
+  j["tool"] = "armbench";
+  j["format_version"] = kManifestFormatVersion;
+  j["armbench_version"] = armbench_version();
   j["case"] = in.case_name;
-  j["git_commit"] = git_commit(ARMBENCH_SOURCE_DIR);
+  j["argv"] = in.argv;
+  if (!in.argv.empty()) j["command_line"] = join_command_line(in.argv);
+  j["git"] = git_state(ARMBENCH_SOURCE_DIR);
+  j["git_commit"] = j["git"]["commit"];
+  j["build"] = build_info();
+  j["machine"] = machine_info();
   nlohmann::json files = nlohmann::json::array();
   for (const auto& f : in.input_files) {
     files.push_back({{"path", f.string()}, {"sha256", sha256_file(f)}});
@@ -90,10 +82,11 @@ nlohmann::json make_manifest(const ManifestInputs& in) {
   for (const auto& [k, v] : in.extra_versions) versions[k] = v;
   j["library_versions"] = versions;
   j["controllers"] = in.controllers;
+  j["resolved_configuration"] = in.resolved_configuration;
   j["wall_time_s"] = in.wall_time_s;
   j["simulated_time_s"] = in.simulated_time_s;
   j["real_time_factor"] = in.wall_time_s > 0 ? in.simulated_time_s / in.wall_time_s : 0.0;
-  if (!in.command_line.empty()) j["command_line"] = in.command_line;
+  j["finished_utc"] = utc_now();
   return j;
 }
 

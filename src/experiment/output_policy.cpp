@@ -6,6 +6,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "experiment/results_format.hpp"
+
 namespace armbench::experiment {
 
 namespace fs = std::filesystem;
@@ -15,7 +17,7 @@ namespace {
 constexpr std::uintmax_t kMaxManifestBytes = 1 << 20;  // a manifest is a few kB; do not read a huge file
 
 std::optional<nlohmann::json> read_manifest(const fs::path& dir) {
-  const fs::path file = dir / "manifest.json";
+  const fs::path file = dir / kManifestFileName;
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(file, ec)) || fs::file_size(file, ec) > kMaxManifestBytes)
     return std::nullopt;
@@ -25,8 +27,13 @@ std::optional<nlohmann::json> read_manifest(const fs::path& dir) {
   return j;
 }
 
+/// A run's manifest without the "armbench_output" key: main's identification ("tool": "armbench",
+/// manifest.hpp) or, before that existed, its provenance fields.
 bool is_legacy_run_manifest(const nlohmann::json& j) {
-  return j.contains("case") && j.contains("git_commit") && j.contains("input_files");
+  if (!j.contains("case")) return false;
+  const auto tool = j.find("tool");
+  if (tool != j.end() && tool->is_string() && *tool == "armbench") return true;
+  return j.contains("git_commit") && j.contains("input_files");
 }
 
 /// Absolute, with "." and ".." resolved and symbolic links of the existing part followed.
@@ -89,7 +96,7 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
     return std::nullopt;
   }
   std::error_code ec;
-  const bool report = fs::is_regular_file(dir / "paper_comparison.csv", ec) && fs::is_regular_file(dir / "claims.csv", ec);
+  const bool report = fs::is_regular_file(dir / kPaperComparisonFileName, ec) && fs::is_regular_file(dir / kClaimsFileName, ec);
   const std::optional<nlohmann::json> case1 = read_manifest(dir / "case1");
   if (report && case1 && is_legacy_run_manifest(*case1)) return OutputKind::reproduce;
   return std::nullopt;

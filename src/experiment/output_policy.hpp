@@ -34,7 +34,7 @@ class OutputRefused : public std::runtime_error {
 
 /// The kind of armbench output `dir` holds, from its manifest.json; nullopt when it is not one.
 /// Manifests written before the "armbench_output" key existed are recognised by their fields
-/// (a run: "case", "git_commit", "input_files"; a reproduction: paper_comparison.csv, claims.csv
+/// (a run: "case" with main's "tool": "armbench", or "case", "git_commit", "input_files"; a reproduction: paper_comparison.csv, claims.csv
 /// and a run manifest in case1/).
 std::optional<OutputKind> recognise_output(const std::filesystem::path& dir);
 

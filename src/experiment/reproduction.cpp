@@ -8,6 +8,9 @@
 #include <system_error>
 
 #include "experiment/case_config.hpp"
+#include "experiment/cli_support.hpp"
+#include "experiment/manifest.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
 
 namespace armbench::experiment {
@@ -18,8 +21,8 @@ namespace {
 
 /// Entries of <out> that a reproduction writes; everything else in a previous <out> is carried.
 bool produced_by_reproduce(const std::string& name) {
-  static const std::set<std::string> produced = {"case1", "case2", "case3", "paper_comparison.csv", "claims.csv",
-                                                 "manifest.json"};
+  static const std::set<std::string> produced = {"case1", "case2", "case3", std::string(kPaperComparisonFileName),
+                                                 std::string(kClaimsFileName), std::string(kManifestFileName)};
   return produced.count(name) > 0;
 }
 
@@ -45,10 +48,13 @@ void carry_other_entries(const fs::path& previous, const fs::path& staged) {
 void write_top_manifest(const fs::path& dir, const ReproduceOptions& o) {
   nlohmann::json j;
   j["armbench_output"] = "reproduce";  // what the --out policy recognises (output_policy.hpp)
-  j["command_line"] = o.command_line;
+  j["tool"] = "armbench";  // main's manifest identification (manifest.hpp)
+  j["format_version"] = kManifestFormatVersion;
+  j["argv"] = o.argv;
+  if (!o.argv.empty()) j["command_line"] = join_command_line(o.argv);
   j["cases"] = std::vector<std::string>(std::begin(kPaperCases), std::end(kPaperCases));
   j["experiments_dir"] = o.experiments_dir.string();
-  write_file_atomically(dir / "manifest.json", j.dump(2) + "\n");
+  write_file_atomically(dir / kManifestFileName, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -65,7 +71,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const BeforePublish&
     ro.out = staging.path() / name;
     ro.quiet = o.quiet;
     ro.jobs = o.jobs;
-    ro.command_line = o.command_line;
+    ro.argv = o.argv;
     ro.staged_root = staging.path();
     ro.published_root = staging.final_path();
     result.cases.push_back(run_case(o.experiments_dir / (std::string(name) + ".yaml"), ro));

@@ -1,5 +1,5 @@
 # armbench_render: off-screen pictures of the robot (OSMesa behind the RenderSurface interface,
-# libpng), the per-case stills / frame sequence / MP4 and the Case 3 tool-path figure.
+# libpng), the per-case stills / frame sequence / MP4 (Fig. 10(b) is a plot of scripts/plot).
 # Link -lOSMesa only, never -lGL (docs/references.md section 5: adding libGL breaks glGetString).
 if(NOT ARMBENCH_BUILD_RENDER)
   return()
@@ -18,8 +18,7 @@ add_library(armbench_render STATIC
   robot_drawing.cpp
   run_timeseries.cpp
   video_encoder.cpp
-  case_renderings.cpp
-  tool_path_figure.cpp)
+  case_renderings.cpp)
 target_include_directories(armbench_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench_render
   PUBLIC armbench_common armbench_model armbench_results_format Eigen3::Eigen

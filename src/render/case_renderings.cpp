@@ -1,6 +1,7 @@
 #include "render/case_renderings.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -8,7 +9,6 @@
 #include "render/png_writer.hpp"
 #include "render/render_error.hpp"
 #include "render/text_overlay.hpp"
-#include "render/tool_path_figure.hpp"
 #include "render/video_encoder.hpp"
 
 namespace armbench::render {
@@ -77,6 +77,14 @@ std::string sample_caption(const std::string& label, const RunTimeseries& run, s
   return label + "  T = " + format_number("%.3f", run.t[k]) + " S";
 }
 
+void say(const RenderOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // What the stills and frames are drawn from.
 struct ShownRun {
   const RobotDrawing& robot;
@@ -86,6 +94,7 @@ struct ShownRun {
 
 void write_stills(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
                   CaseRenderingReport& report) {
+  const auto start = std::chrono::steady_clock::now();
   GlSceneRenderer renderer(options.surface_factory, options.width, options.height, options.still_supersample);
   report.renderer = renderer.renderer_name();
   const std::pair<std::size_t, const char*> stills[] = {{0, "still_start.png"},
@@ -96,6 +105,7 @@ void write_stills(const ShownRun& shown, const RenderOptions& options, const std
     write_png(image, out_dir / name);
     report.files.push_back(out_dir / name);
   }
+  say(options, "stills: 2 PNG, " + format_number("%.1f", seconds_since(start)) + " s");
 }
 
 // motion.mp4 from the frames, when asked for and ffmpeg is on PATH; the playback rate makes the
@@ -112,13 +122,17 @@ void encode_video(const RunTimeseries& run, std::size_t frames, const RenderOpti
   }
   const double duration = run.t.back() - run.t.front();
   const double rate = duration > 0.0 ? static_cast<double>(frames - 1) / duration : options.frame_rate;
+  const auto start = std::chrono::steady_clock::now();
   encode_mp4(out_dir / "frames", rate, out_dir / "motion.mp4");
   report.files.push_back(out_dir / "motion.mp4");
   report.video_status = "written";
+  say(options, "video: motion.mp4 from " + std::to_string(frames) + " frames at " + format_number("%.1f", rate) +
+                   " frames/s, encoded in " + format_number("%.1f", seconds_since(start)) + " s");
 }
 
 void write_frames(const ShownRun& shown, const RenderOptions& options, const std::filesystem::path& out_dir,
                   CaseRenderingReport& report) {
+  const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path frames_dir = out_dir / "frames";
   ensure_dir(frames_dir);
   clear_frames(frames_dir);
@@ -132,21 +146,13 @@ void write_frames(const ShownRun& shown, const RenderOptions& options, const std
         render_run_sample(renderer, shown.robot, shown.run, k, options, sample_caption(shown.label, shown.run, k));
     std::snprintf(name, sizeof name, "frame_%05zu.png", f);
     write_png(image, frames_dir / name, /*fast=*/true);
+    if ((f + 1) % std::max<std::size_t>(1, (samples.size() + 3) / 4) == 0 || f + 1 == samples.size())
+      say(options, "frames: " + std::to_string(f + 1) + "/" + std::to_string(samples.size()) + " PNG (" +
+                       std::to_string((f + 1) * 100 / samples.size()) + " %), " +
+                       format_number("%.1f", seconds_since(start)) + " s");
   }
   report.frame_count = samples.size();
   encode_video(shown.run, samples.size(), options, out_dir, report);
-}
-
-// On: always. Auto: Cartesian runs of a directory named case3 that holds at least one of the
-// compared controllers' runs. Off: never.
-bool wants_tool_path_figure(const std::filesystem::path& case_dir, const std::string& case_name,
-                            const RunTimeseries& run, const RenderOptions& options) {
-  if (options.tool_path_figure == RenderOptions::Toggle::On) return true;
-  if (options.tool_path_figure == RenderOptions::Toggle::Off || case_name != "case3" || !run.has_tool) return false;
-  bool have_compared = false;
-  for (const std::string& c : options.path_controllers)
-    have_compared = have_compared || !recorded_cycles(case_dir, c).empty();
-  return have_compared;
 }
 
 }  // namespace
@@ -206,8 +212,6 @@ CaseRenderingReport write_case_renderings(const model::RobotModel& model, const 
   } else {
     report.video_status = "no frames requested";
   }
-  if (wants_tool_path_figure(case_dir, case_name, run, options))
-    report.files.push_back(write_tool_path_figure(case_dir, options, out_dir));
   return report;
 }
 
