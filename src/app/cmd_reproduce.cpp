@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/case_pictures.hpp"
+#include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "experiment/case_config.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/output_policy.hpp"
 #include "experiment/reproduction.hpp"
 #include "experiment/staging_dir.hpp"
 #include "experiment/thresholds.hpp"
@@ -21,7 +23,7 @@ using namespace armbench;
 struct ReproduceArgs {
   std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds, actuators;
   double margin = 1.5, floor = 1e-3;
-  bool quiet = false, no_render = false;
+  bool quiet = false, no_render = false, force = false;
   int jobs = 2;
 };
 
@@ -67,14 +69,32 @@ void write_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs&
 int check_thresholds(const experiment::Thresholds& thresholds, const experiment::ReproduceResult& r) {
   int failed = 0;
   for (const auto& c : r.cases)
-    failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, std::cout);
+  {
+    std::vector<std::string> ran;
+    for (const auto& [name, cycles] : c.reported_cycles) ran.push_back(name);
+    failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, ran, std::cout);
+  }
   if (failed > 0) std::cout << "regression: " << failed << " bound(s) exceeded\n";
   return failed;
 }
 
+/// The --out policy (output_policy.hpp) with every case file and what it names as inputs.
+void check_reproduce_out(const ReproduceArgs& a) {
+  std::vector<std::filesystem::path> inputs = {a.experiments, a.check_thresholds};
+  for (const char* name : experiment::kPaperCases) {
+    const auto cfg = experiment::load_case(std::filesystem::path(a.experiments) / (std::string(name) + ".yaml"));
+    for (const auto& p : experiment::case_input_paths(cfg, std::nullopt)) inputs.push_back(p);
+  }
+  experiment::check_output_target(a.out, experiment::OutputKind::reproduce, a.force, inputs);
+}
+
 int run_reproduce(const ReproduceArgs& a) {
   std::optional<experiment::Thresholds> thresholds;
-  if (!a.check_thresholds.empty()) thresholds = experiment::load_thresholds(a.check_thresholds);
+  if (!a.check_thresholds.empty()) {
+    thresholds = experiment::load_thresholds(a.check_thresholds);
+    experiment::check_threshold_cases(*thresholds, {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
+  }
+  check_reproduce_out(a);
   experiment::ReproduceOptions o;
   o.experiments_dir = a.experiments;
   o.out = a.out;
@@ -82,9 +102,11 @@ int run_reproduce(const ReproduceArgs& a) {
   o.jobs = a.jobs;
   o.argv = armbench::app::invocation_argv();
   if (!a.actuators.empty()) o.actuators = a.actuators;
-  const experiment::ReproduceResult r = experiment::run_reproduction(o);
+  int render_status = 0;  // a failed rendering keeps every number but is not a success
+  experiment::BeforePublish render_staged;  // the pictures go into the staged tree, before it is published
+  if (!a.no_render) render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
+  const experiment::ReproduceResult r = experiment::run_reproduction(o, render_staged);
   print_summary(r, a.jobs);
-  const int render_status = a.no_render ? 0 : render_cases(r, a);
   if (!a.write_thresholds.empty()) write_thresholds(r, a);
   if (thresholds && check_thresholds(*thresholds, r) > 0) return armbench::app::kExitThresholdExceeded;
   return render_status;
@@ -95,9 +117,13 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "reproduce", "Run the paper's Cases 1-3 (2 and 3 from Case 1's learned state) and compare with the paper");
   cmd->footer(armbench::app::kExitCodeFooter);
-  cmd->add_option("--out", a->out, "results directory (default results)");
+  cmd->add_option("--out", a->out,
+                  "new results directory (default results; an existing one only with --force, and only a "
+                  "previous reproduction's)");
+  cmd->add_flag("--force", a->force, "replace --out when it holds a previous armbench reproduction");
   cmd->add_option("--experiments", a->experiments, "directory with case1.yaml, case2.yaml, case3.yaml");
-  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", a->jobs, "controller runs in parallel (default 2)")
+      ->check(armbench::app::plain_integer(1, 64));
   cmd->add_option("--actuators", a->actuators,
                   "drive-train model for every case instead of the cases' model.actuators, e.g. "
                   "models/rvm1_slide.identified.actuators.yaml");

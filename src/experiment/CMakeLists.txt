@@ -22,6 +22,7 @@ add_library(armbench_case STATIC
   metrics.cpp
   timeseries_csv.cpp
   staging_dir.cpp
+  staging_cleanup.cpp
   manifest.cpp
   resolved_config.cpp
   provenance.cpp
@@ -29,11 +30,12 @@ add_library(armbench_case STATIC
   paper_comparison.cpp
   learned_state.cpp
   results_report.cpp
-  cli_support.cpp)
+  cli_support.cpp
+  output_policy.cpp)
 target_link_libraries(armbench_case
   PUBLIC armbench_common armbench_yaml armbench_control armbench_kinematics armbench_trajectory
          armbench_model armbench_plant_options armbench_results_format nlohmann_json::nlohmann_json
-         Eigen3::Eigen
+         Eigen3::Eigen Threads::Threads
   PRIVATE OpenSSL::Crypto armbench_warnings)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
 target_compile_definitions(armbench_case PRIVATE

@@ -80,6 +80,13 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
   return s;
 }
 
+/// `p` as it will read once the staging tree holding it is published (RunOptions).
+std::string published(const RunOptions& opt, const fs::path& p) {
+  const std::string s = p.string(), root = opt.staged_root.string();
+  if (root.empty() || s.compare(0, root.size(), root) != 0) return s;
+  return opt.published_root.string() + s.substr(root.size());
+}
+
 // The case's controllers, or those named by --controllers, with --cycles applied.
 std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::path& case_yaml, const RunOptions& opt) {
   std::vector<ControllerRun> selected;
@@ -197,7 +204,7 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
   return result;
 }
 
-void write_case_manifest(const PreparedCase& p, const CaseResult& result, const std::vector<std::string>& argv,
+void write_case_manifest(const PreparedCase& p, const CaseResult& result, const RunOptions& opt,
                          const fs::path& dir) {
   ManifestInputs mi;
   mi.case_name = p.cfg.name;
@@ -207,17 +214,26 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   mi.simulated_time_s = result.simulated_time_s;
   mi.extra_versions["bullet (btGetVersion)"] = bullet_runtime_version();
   for (const Job& j : p.jobs) mi.controllers.push_back(j.run->name);
-  mi.argv = argv;
+  mi.argv = opt.argv;
   mi.resolved_configuration = resolved_configuration(p.cfg, p.selected, p.actuators);
   nlohmann::json manifest = make_manifest(mi);
+  manifest["armbench_output"] = "run";  // what the --out policy recognises (output_policy.hpp)
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = p.cfg.control_rate_hz;
   manifest["physics_dt"] = p.cfg.plant.physics_dt;
-  if (p.state_dir) manifest["initial_state_from"] = p.state_dir->string();
+  if (p.state_dir) manifest["initial_state_from"] = published(opt, *p.state_dir);
+  for (auto& f : manifest["input_files"]) f["path"] = published(opt, f["path"].get<std::string>());
   write_file_atomically(dir / kManifestFileName, manifest.dump(2) + "\n");
 }
 
 }  // namespace
+
+void validate_case_inputs(const CaseConfig& cfg) {
+  const model::RobotModel robot = model::load_urdf(cfg.urdf.string());
+  model::load_actuators(cfg.actuators.string());
+  make_reference(cfg, joint_limits_from_model(robot));
+  for (const ControllerRun& r : cfg.controllers) control::make_controller(r.config);
+}
 
 CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -233,7 +249,8 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
   CaseResult result = write_outputs(p, staging.path());
   result.dir = opt.out;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  write_case_manifest(p, result, opt.argv, staging.path());
+  write_case_manifest(p, result, opt, staging.path());
+  if (opt.before_publish) opt.before_publish(staging.path());
   staging.commit();
   return result;
 }

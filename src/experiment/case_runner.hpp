@@ -15,11 +15,13 @@
 //          renamed on success: a failed run leaves no half-written <out>.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
 
 namespace armbench::experiment {
@@ -34,6 +36,12 @@ struct RunOptions {
   bool quiet = false;
   int jobs = 2;
   std::vector<std::string> argv;  ///< the program's argv as given, recorded in manifest.json
+  /// When `out` lies in a staging tree that will be published elsewhere (reproduce): paths under
+  /// `staged_root` are recorded in the manifest as under `published_root`.
+  std::filesystem::path staged_root, published_root;
+  /// Called with the staged directory, every number written, just before it is published (the
+  /// renderings of `armbench run`).
+  std::function<void(const std::filesystem::path& staged_dir)> before_publish;
 };
 
 struct CaseResult {
@@ -46,5 +54,10 @@ struct CaseResult {
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+/// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
+/// actuator files, the reference trajectory (reachability, joint limits), the construction of
+/// every controller. Throws what run_case would throw, before any simulation step.
+void validate_case_inputs(const CaseConfig& cfg);
 
 }  // namespace armbench::experiment

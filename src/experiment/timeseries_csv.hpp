@@ -7,7 +7,8 @@
 //          J<i>_ref_<u>,J<i>_meas_<u>,J<i>_err_<u> (<u> = mm for J1, deg for J2..J6),
 //          J<i>_u_V,J<i>_u_fuzzy_V,J<i>_u_net_V, then for Cartesian cases X_ref_mm,X_meas_mm,X_err_mm,
 //          Y_...,Z_... (tool point, mm), one value per column in that order.
-//          Fixed "%.6f" formatting (std::to_chars), so identical runs give identical bytes.
+//          Fixed "%.6f" formatting (checked std::to_chars,
+//          common/number_format.hpp), so identical runs give identical bytes.
 #include <filesystem>
 #include <string>
 

@@ -3,7 +3,7 @@
 #                        directories, thresholds, paper comparison (no simulator needed)
 #   test_experiment_sim  the runner on the simulator: determinism, CLI bad input, gate bites
 #   regression           `armbench reproduce` once (fixture), then the CI gate and the claims
-add_executable(test_experiment test_case_config.cpp test_outputs.cpp)
+add_executable(test_experiment test_case_config.cpp test_outputs.cpp test_output_policy.cpp)
 target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
@@ -20,7 +20,7 @@ gtest_discover_tests(test_experiment_sim WORKING_DIRECTORY ${CMAKE_CURRENT_BINAR
 # follow (results/, as ./scripts/reproduce makes it).
 set(ARMBENCH_REGRESSION_DIR ${CMAKE_BINARY_DIR}/regression)
 add_test(NAME experiment.reproduce
-         COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR}
+         COMMAND armbench reproduce --out ${ARMBENCH_REGRESSION_DIR} --force
                  --experiments ${PROJECT_SOURCE_DIR}/experiments
                  --actuators ${PROJECT_SOURCE_DIR}/models/rvm1_slide.identified.actuators.yaml --quiet --no-render)
 set_tests_properties(experiment.reproduce PROPERTIES FIXTURES_SETUP armbench_reproduction
@@ -35,6 +35,11 @@ foreach(t RegressionGate.AllCasesWithinThresholds PaperClaims.ReportedWithTheirN
                        ENVIRONMENT "ARMBENCH_REGRESSION_DIR=${ARMBENCH_REGRESSION_DIR}")
 endforeach()
 
+# kill -9 at random points of `reproduce`, SIGTERM/SIGINT during run and reproduce (20 trials).
+add_test(NAME experiment.kill_reproduce
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_reproduce_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch_kill_reproduce 20)
+set_tests_properties(experiment.kill_reproduce PROPERTIES LABELS "simulation" TIMEOUT 900)
 # A fresh reproduction's files match the data dictionary (results/DATA.md), whatever is committed.
 add_test(NAME experiment.fresh_results_match_the_data_dictionary
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/results/check_results_data.py

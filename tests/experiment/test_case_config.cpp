@@ -143,12 +143,12 @@ TEST(CaseConfigBadInput, PlantOptionOutsideItsBounds) {
   replace_once(t, "encoder_noise_counts: 0.0", "encoder_noise_counts: -1");
   ConfigError e = expect_config_error(t, "noise");
   EXPECT_EQ(e.field(), "plant.encoder_noise_counts");
-  EXPECT_NE(std::string(e.what()).find("must be in [0, inf) counts"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("must be in [0, 1000] counts"), std::string::npos) << e.what();
   t = case_text("case2");
   replace_once(t, "physics_dt: 0.0005", "physics_dt: 0.02");
   e = expect_config_error(t, "dt_bound");
   EXPECT_EQ(e.field(), "plant.physics_dt");
-  EXPECT_NE(std::string(e.what()).find("must be in (0, 0.01] s"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("must be in [1e-05, 0.01] s"), std::string::npos) << e.what();
   t = case_text("case2");
   replace_once(t, "  physics_dt: 0.0005\n", "");
   EXPECT_EQ(expect_config_error(t, "dt_missing").field(), "plant.physics_dt");
