@@ -17,6 +17,13 @@ std::string child_path(const std::string& parent, std::string_view key) {
 
 int mark_line(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
 
+/// The flow nesting depth after character c outside quotes and comments.
+int flow_depth_after(char c, int depth) {
+  if (c == '[' || c == '{') return depth + 1;
+  if (c == ']' || c == '}') return depth > 0 ? depth - 1 : 0;
+  return depth;
+}
+
 /// Flow nesting ([ and { outside quotes and comments) deeper than kMaxYamlDepth would make the
 /// recursive parser of yaml-cpp run out of stack; found before it parses.
 void check_flow_depth(const std::string& text, const std::string& name) {
@@ -36,11 +43,10 @@ void check_flow_depth(const std::string& text, const std::string& name) {
       quote = c;
     } else if (c == '#') {
       comment = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxYamlDepth)
+    } else {
+      depth = flow_depth_after(c, depth);
+      if (depth > kMaxYamlDepth)
         throw ConfigError(name, line, "", "", "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels");
-    } else if (c == ']' || c == '}') {
-      depth = depth > 0 ? depth - 1 : 0;
     }
   }
 }

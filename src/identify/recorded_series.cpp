@@ -43,6 +43,13 @@ std::string channel_key(const std::string& column) {
   return column;
 }
 
+// The first column is the time: t_s (results_format.hpp), or t in older recordings.
+void check_time_column(const std::filesystem::path& file, const std::vector<std::string>& header) {
+  if (header.empty() || (header[0] != "t_s" && header[0] != "t"))
+    throw ConfigError(file.string(), 1, "t_s", header.empty() ? "" : header[0],
+                      "the first column must be the time t_s");
+}
+
 }  // namespace
 
 std::optional<Channel> parse_channel(const std::string& name, bool metric) {
@@ -70,9 +77,7 @@ RecordedSeries read_recorded_series(const std::filesystem::path& file) {
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(file.string(), 1, "", "", "empty file (expected a header)");
   const std::vector<std::string> header = split(line);
-  if (header.empty() || (header[0] != "t_s" && header[0] != "t"))
-    throw ConfigError(file.string(), 1, "t_s", header.empty() ? "" : header[0],
-                      "the first column must be the time t_s");
+  check_time_column(file, header);
   RecordedSeries out;
   std::vector<std::vector<double>> cols(header.size());
   int line_no = 1;

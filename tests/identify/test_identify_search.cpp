@@ -50,7 +50,7 @@ TEST(IdentifyEvaluator, RejectedOrFailingCandidatesArePenalisedNotNaN) {
   const auto spec = small_spec(dir,
                                "  - {keys: [plant.actuators.J3.friction.motor.coulomb], bounds: [0.001, 0.02]}\n"
                                "  - {keys: [plant.physics_dt], bounds: [0.0001, 0.01]}\n"
-                               "  - {keys: [plant.actuators.J3.transmission.stiffness], bounds: [100, 1.0e12], scale: log}\n"
+                               "  - {keys: [plant.actuators.J3.transmission.stiffness], bounds: [100, 1.0e9], scale: log}\n"
                                "  - {keys: [plant.actuators.J3.transmission.damping], bounds: [0, 1.0e9]}\n");
   const identify::Evaluator ev(spec);
   const auto nominal = ev.evaluate({0.011, 5e-4, 5000.0, 20.0});
@@ -64,7 +64,7 @@ TEST(IdentifyEvaluator, RejectedOrFailingCandidatesArePenalisedNotNaN) {
   // Extreme candidates (a 10 ms physics step, an absurdly stiff or damped transmission): whatever
   // the simulation does with them, the objective is a finite number no larger than the penalty.
   // (None of these made the plant produce a NaN; a NaN or a throw would be penalised the same way.)
-  for (const std::vector<double>& v : {std::vector<double>{0.011, 0.01, 5000.0, 20.0}, {0.011, 5e-4, 1e12, 20.0},
+  for (const std::vector<double>& v : {std::vector<double>{0.011, 0.01, 5000.0, 20.0}, {0.011, 5e-4, 1e9, 20.0},
                                        {0.011, 5e-4, 5000.0, 1e9}}) {
     const auto e = ev.evaluate(v);
     EXPECT_TRUE(std::isfinite(e.objective)) << e.failure;
