@@ -2,7 +2,7 @@
  * pci8136.h: the ADLINK PCI-8136 vendor C API as armbench uses it.
  *
  * The vendor library is a Windows/DOS, I/O-port based C API that is not redistributable. The
- * function NAMES below are the ones listed in ../shared/REFERENCE.md section 4 (taken from the
+ * function NAMES below are the ones listed in docs/references.md section 4 (taken from the
  * vendor documentation and a user program). Where the argument list was not given there, the
  * signature is OUR READING, marked "(our reading)": it follows the pattern of the documented calls
  * (card number first, channel second, results through pointers, an I16 error code returned).
@@ -16,7 +16,7 @@
  * Card resources: 6 D/A outputs (+-10 V), 6 A/D inputs, 6 encoder counters (32 bit), 19 digital
  * inputs; at most 4 cards per PC.
  *
- * Digital input layout read by _8136_D_InputA (an inference, REFERENCE section 4: "likely origin
+ * Digital input layout read by _8136_D_InputA (an inference, docs/references.md section 4: "origin
  * and +-limit per axis plus an alarm bit"): 19 = 6 x 3 + 1, so for axis a = 0..5
  *   bit 3a     ORG   origin (home) switch
  *   bit 3a + 1 +EL   positive end-limit switch
@@ -60,7 +60,7 @@ typedef double F64;
 #define PCI8136_ENC_X4 4
 
 /*
- * Error codes. REFERENCE section 4 says only "0 (no error) to 27". The names and the numbers
+ * Error codes. docs/references.md section 4 gives only "0 (no error) to 27". The names and the numbers
  * 1..27 are OUR READING, after the naming pattern of ADLINK's motion/DAQ card libraries; only
  * ERR_NoError = 0 is certain. armbench-rt treats every non-zero code as a failure and prints the
  * name from pci8136_error_name() (declared in pci8136_errors.h, an armbench helper).
