@@ -4,6 +4,7 @@
 #include "app/case_pictures.hpp"
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
+#include "app/set_option.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -22,6 +23,7 @@ using namespace armbench;
 
 struct ReproduceArgs {
   std::string out = "results", experiments = "experiments", write_thresholds, check_thresholds, actuators;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, applied to every case
   double margin = 1.5, floor = 1e-3;
   bool quiet = false, no_render = false, force = false;
   int jobs = 2;
@@ -82,7 +84,8 @@ int check_thresholds(const experiment::Thresholds& thresholds, const experiment:
 void check_reproduce_out(const ReproduceArgs& a) {
   std::vector<std::filesystem::path> inputs = {a.experiments, a.check_thresholds};
   for (const char* name : experiment::kPaperCases) {
-    const auto cfg = experiment::load_case(std::filesystem::path(a.experiments) / (std::string(name) + ".yaml"));
+    const auto cfg = experiment::load_case(std::filesystem::path(a.experiments) / (std::string(name) + ".yaml"),
+                                           experiment::parse_overrides(a.sets));
     for (const auto& p : experiment::case_input_paths(cfg, std::nullopt)) inputs.push_back(p);
   }
   experiment::check_output_target(a.out, experiment::OutputKind::reproduce, a.force, inputs);
@@ -102,6 +105,7 @@ int run_reproduce(const ReproduceArgs& a) {
   o.jobs = a.jobs;
   o.argv = armbench::app::invocation_argv();
   if (!a.actuators.empty()) o.actuators = a.actuators;
+  o.overrides = experiment::parse_overrides(a.sets);
   int render_status = 0;  // a failed rendering keeps every number but is not a success
   experiment::BeforePublish render_staged;  // the pictures go into the staged tree, before it is published
   if (!a.no_render) render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
@@ -127,6 +131,7 @@ std::function<int()> setup_reproduce(CLI::App& root) {
   cmd->add_option("--actuators", a->actuators,
                   "drive-train model for every case instead of the cases' model.actuators, e.g. "
                   "models/rvm1_slide.identified.actuators.yaml");
+  armbench::app::add_set_option(cmd, a->sets);
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", a->no_render, "skip the stills / frames / video");
   cmd->add_option("--check-thresholds", a->check_thresholds,

@@ -4,6 +4,7 @@
 #include "app/case_pictures.hpp"
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
+#include "app/set_option.hpp"
 
 #include <limits>
 #include <memory>
@@ -22,6 +23,7 @@ using namespace armbench;
 
 struct RunArgs {
   std::string case_file, out, controllers, initial_state, check_thresholds, actuators;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
   int cycles = 0;
   long long seed = -1;
   bool quiet = false, no_render = false, force = false;
@@ -31,7 +33,7 @@ struct RunArgs {
 /// Every input and the --out policy, before the first simulation step (output_policy.hpp).
 void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
                       const std::optional<experiment::Thresholds>& thresholds) {
-  const experiment::CaseConfig cfg = experiment::load_case(args.case_file);
+  const experiment::CaseConfig cfg = experiment::load_case(args.case_file, o.overrides);
   std::vector<std::filesystem::path> inputs =
       experiment::case_input_paths(cfg, experiment::initial_state_dir(cfg, o.out, o.initial_state_dir, false));
   inputs.emplace_back(args.check_thresholds);
@@ -60,6 +62,7 @@ std::function<int()> setup_run(CLI::App& root) {
   cmd->add_option("--seed", args->seed, "override the case's seed")
       ->check(armbench::app::plain_integer(0, static_cast<std::uint64_t>(std::numeric_limits<long long>::max())));
   cmd->add_option("--actuators", args->actuators, "drive-train model instead of the case's model.actuators");
+  armbench::app::add_set_option(cmd, args->sets);
   cmd->add_option("--initial-state", args->initial_state,
                   "directory with learned_<controller>.txt (overrides initial_state_from)");
   cmd->add_option("--check-thresholds", args->check_thresholds,
@@ -77,6 +80,7 @@ std::function<int()> setup_run(CLI::App& root) {
     if (args->seed >= 0) o.seed = static_cast<std::uint64_t>(args->seed);
     if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
     if (!args->actuators.empty()) o.actuators = args->actuators;
+    o.overrides = experiment::parse_overrides(args->sets);
     o.quiet = args->quiet;
     o.jobs = args->jobs;
     o.argv = armbench::app::invocation_argv();

@@ -13,12 +13,14 @@ class ConfigError : public std::runtime_error {
         file_(std::move(file)),
         line_(line),
         field_(std::move(field)),
-        value_(std::move(value)) {}
+        value_(std::move(value)),
+        problem_(std::move(problem)) {}
 
   const std::string& file() const noexcept { return file_; }
   int line() const noexcept { return line_; }  ///< 1-based; 0 when unknown
   const std::string& field() const noexcept { return field_; }
   const std::string& value() const noexcept { return value_; }
+  const std::string& problem() const noexcept { return problem_; }  ///< the message without file, field, value
 
  private:
   static std::string format(const std::string& file, int line, const std::string& field, const std::string& value,
@@ -37,6 +39,7 @@ class ConfigError : public std::runtime_error {
   int line_;
   std::string field_;
   std::string value_;
+  std::string problem_;
 };
 
 }  // namespace armbench

@@ -17,6 +17,7 @@ target_link_libraries(armbench_results_format PUBLIC armbench_common PRIVATE arm
 
 add_library(armbench_case STATIC
   case_config.cpp
+  overrides.cpp
   controller_yaml.cpp
   reference.cpp
   metrics.cpp

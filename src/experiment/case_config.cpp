@@ -163,10 +163,7 @@ void load_controllers(const YamlNode& root, int default_cycles, CaseConfig& c) {
   }
 }
 
-}  // namespace
-
-CaseConfig load_case(const fs::path& yaml) {
-  const YamlNode root = YamlNode::load_file(yaml.string());
+CaseConfig read_case(const YamlNode& root, const fs::path& yaml) {
   if (!root.is_map()) throw root.error("a case file must be a mapping");
   root.only_keys({"case", "description", "model", "plant", "control_rate_hz", "seed", "trajectory", "cycles",
                   "initial_state_from", "parameters", "controllers"});
@@ -195,6 +192,37 @@ CaseConfig load_case(const fs::path& yaml) {
   }
   load_controllers(root, default_cycles, c);
   return c;
+}
+
+}  // namespace
+
+CaseConfig load_case(const fs::path& yaml, const Overrides& overrides) {
+  const YamlNode root = YamlNode::load_file(yaml.string());
+  if (overrides.empty()) return read_case(root, yaml);
+  const YAML::Node tree = root.raw();  // shares root's nodes: the edits are what read_case sees
+  if (!tree.IsMap()) throw root.error("a case file must be a mapping");
+  apply_overrides(tree, overrides);
+  try {
+    CaseConfig c = read_case(root, yaml);
+    c.overrides = overrides;
+    return c;
+  } catch (const ConfigError& e) {
+    throw attribute_to_override(e, overrides, OverrideDocument::Case, tree);
+  }
+}
+
+model::ActuatorSet load_case_actuators(const CaseConfig& cfg) {
+  const YamlNode root = YamlNode::load_file(cfg.actuators.string());
+  if (cfg.overrides.empty()) return model::read_actuators(root);
+  // controllers.<name> overrides are not consulted here: the case document is not needed.
+  const YAML::Node tree = root.raw();
+  const YAML::Node no_case;
+  apply_overrides(tree, cfg.overrides, OverrideDocument::Actuators, no_case);
+  try {
+    return model::read_actuators(root);
+  } catch (const ConfigError& e) {
+    throw attribute_to_override(e, cfg.overrides, OverrideDocument::Actuators, no_case);
+  }
 }
 
 fs::path learned_state_file(const fs::path& run_dir, const std::string& controller) {

@@ -33,6 +33,8 @@
 #include "common/robot_layout.hpp"
 #include "common/strict_yaml.hpp"
 #include "control/controller_params.hpp"
+#include "experiment/overrides.hpp"
+#include "model/actuator_model.hpp"
 #include "plant/plant_options.hpp"
 
 namespace armbench::experiment {
@@ -81,13 +83,18 @@ struct CaseConfig {
   std::vector<ControllerRun> controllers;
   std::string initial_state_from;  ///< empty: start from the controllers' initial (empty) state
   int initial_state_line = 0;      ///< line of initial_state_from in the file, for errors
+  Overrides overrides;  ///< --set edits applied to the case file; those of the actuator file wait for load_case_actuators
 
   double sample_period() const { return 1.0 / control_rate_hz; }
   const ControllerRun* find(const std::string& controller) const;
 };
 
-/// Reads and validates a case file (not the trajectory's reachability: see reference.hpp).
-CaseConfig load_case(const std::filesystem::path& yaml);
+/// Reads and validates a case file (not the trajectory's reachability: see reference.hpp), with
+/// `overrides` (overrides.hpp) applied to the document first; their errors name the override.
+CaseConfig load_case(const std::filesystem::path& yaml, const Overrides& overrides = {});
+
+/// The actuator file `cfg.actuators` with the plant.actuators.* overrides of `cfg` applied, validated.
+model::ActuatorSet load_case_actuators(const CaseConfig& cfg);
 
 /// The learned-state file of `controller` inside a run directory.
 std::filesystem::path learned_state_file(const std::filesystem::path& run_dir, const std::string& controller);

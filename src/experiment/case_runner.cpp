@@ -109,12 +109,12 @@ std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::p
 
 // Everything that can be wrong with the input is found here, before anything runs.
 void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) {
-  p.cfg = load_case(case_yaml);
+  p.cfg = load_case(case_yaml, opt.overrides);
   if (opt.seed) p.cfg.seed = *opt.seed;
   if (opt.actuators) p.cfg.actuators = *opt.actuators;
   p.selected = select_controllers(p.cfg, case_yaml, opt);
   p.robot = model::load_urdf(p.cfg.urdf.string());
-  p.actuators = model::load_actuators(p.cfg.actuators.string());
+  p.actuators = load_case_actuators(p.cfg);
   p.ref = make_reference(p.cfg, joint_limits_from_model(p.robot));
   p.state_dir = initial_state_dir(p.cfg, opt.out, opt.initial_state_dir, false);
   p.jobs.resize(p.selected.size());
@@ -217,6 +217,7 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   mi.argv = opt.argv;
   mi.resolved_configuration = resolved_configuration(p.cfg, p.selected, p.actuators);
   nlohmann::json manifest = make_manifest(mi);
+  if (!p.cfg.overrides.empty()) manifest["overrides"] = override_texts(p.cfg.overrides);  // --set, in order
   manifest["armbench_output"] = "run";  // what the --out policy recognises (output_policy.hpp)
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = p.cfg.control_rate_hz;
@@ -230,7 +231,7 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
 
 void validate_case_inputs(const CaseConfig& cfg) {
   const model::RobotModel robot = model::load_urdf(cfg.urdf.string());
-  model::load_actuators(cfg.actuators.string());
+  load_case_actuators(cfg);
   make_reference(cfg, joint_limits_from_model(robot));
   for (const ControllerRun& r : cfg.controllers) control::make_controller(r.config);
 }

@@ -33,6 +33,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;                       ///< override of the case's seed
   std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
   std::optional<std::filesystem::path> actuators;          ///< override of the case's model.actuators
+  Overrides overrides;  ///< --set KEY=VALUE edits of the case and actuator files (overrides.hpp)
   bool quiet = false;
   int jobs = 2;
   std::vector<std::string> argv;  ///< the program's argv as given, recorded in manifest.json

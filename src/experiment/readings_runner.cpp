@@ -149,7 +149,7 @@ std::string markdown_text(const std::vector<Row>& rows, const fs::path& file, in
 
 void run_all(std::vector<Row>& rows, int cycles, const CaseConfig& base, int jobs, bool quiet) {
   const model::RobotModel robot = model::load_urdf(base.urdf.string());
-  const model::ActuatorSet actuators = model::load_actuators(base.actuators.string());
+  const model::ActuatorSet actuators = load_case_actuators(base);
   const ReferenceTable ref = make_reference(base, joint_limits_from_model(robot));
   plant::PlantOptions popt = base.plant;
   popt.noise_seed = base.seed;

@@ -62,7 +62,7 @@ void write_top_manifest(const fs::path& dir, const ReproduceOptions& o) {
 ReproduceResult run_reproduction(const ReproduceOptions& o, const BeforePublish& before_publish) {
   const auto start = std::chrono::steady_clock::now();
   for (const char* name : kPaperCases)  // every input checked before the first simulation step
-    validate_case_inputs(load_case(o.experiments_dir / (std::string(name) + ".yaml")));
+    validate_case_inputs(load_case(o.experiments_dir / (std::string(name) + ".yaml"), o.overrides));
   StagingDir staging(o.out);
   carry_other_entries(o.out, staging.path());
   ReproduceResult result;
@@ -73,6 +73,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const BeforePublish&
     ro.jobs = o.jobs;
     ro.argv = o.argv;
     ro.actuators = o.actuators;
+    ro.overrides = o.overrides;
     ro.staged_root = staging.path();
     ro.published_root = staging.final_path();
     result.cases.push_back(run_case(o.experiments_dir / (std::string(name) + ".yaml"), ro));

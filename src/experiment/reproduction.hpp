@@ -28,6 +28,7 @@ struct ReproduceOptions {
   std::filesystem::path experiments_dir;
   std::filesystem::path out;
   std::optional<std::filesystem::path> actuators;  ///< drive-train model for every case (default: the cases')
+  Overrides overrides;  ///< --set edits applied to every case (overrides.hpp)
   bool quiet = false;
   int jobs = 2;
   std::vector<std::string> argv;  ///< the program's argv as given, for the manifests

@@ -25,6 +25,8 @@ ActuatorSet read_set(const YamlNode& root) {
 
 ActuatorSet load_actuators(const std::string& path) { return read_set(YamlNode::load_file(path)); }
 
+ActuatorSet read_actuators(const YamlNode& root) { return read_set(root); }
+
 ActuatorSet parse_actuators(const std::string& text, const std::string& name) {
   return read_set(YamlNode::parse(text, name));
 }

@@ -19,6 +19,10 @@
 
 #include "common/robot_layout.hpp"
 
+namespace armbench {
+class YamlNode;
+}
+
 namespace armbench::model {
 
 /// Coulomb + Stribeck + viscous friction: F(v) = sign(v) (Fc + (Fs - Fc) exp(-(v/vs)^2)) + b v.
@@ -87,5 +91,7 @@ using ActuatorSet = std::array<ActuatorSpec, kNumJoints>;
 ActuatorSet load_actuators(const std::string& path);
 /// Same, from text; `name` stands in for the file name in errors (tests).
 ActuatorSet parse_actuators(const std::string& text, const std::string& name);
+/// Same, from a parsed document (one edited by --set overrides: experiment/overrides.hpp).
+ActuatorSet read_actuators(const YamlNode& root);
 
 }  // namespace armbench::model

@@ -3,7 +3,7 @@
 #                        directories, thresholds, paper comparison (no simulator needed)
 #   test_experiment_sim  the runner on the simulator: determinism, CLI bad input, gate bites
 #   regression           `armbench reproduce` once (fixture), then the CI gate and the claims
-add_executable(test_experiment test_case_config.cpp test_outputs.cpp test_output_policy.cpp)
+add_executable(test_experiment test_case_config.cpp test_overrides.cpp test_outputs.cpp test_output_policy.cpp)
 target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,199 @@
+// --set KEY=VALUE as edits of the YAML documents a run reads (see overrides.hpp).
+#include "experiment/overrides.hpp"
+
+#include <optional>
+
+#include "common/strict_yaml.hpp"
+#include "control/controller_schema.hpp"
+#include "experiment/cli_support.hpp"
+
+namespace armbench::experiment {
+namespace {
+
+constexpr std::string_view kActuatorPrefix = "plant.actuators.";
+constexpr std::string_view kControllersPrefix = "controllers.";
+
+// Where an override goes: mapping keys from the document's root, and an optional list element.
+struct Place {
+  std::vector<std::string> keys;
+  std::optional<std::size_t> element;
+  std::string path() const {  // as YamlNode names fields: "a.b.c[2]"
+    std::string s;
+    for (const std::string& k : keys) s += (s.empty() ? "" : ".") + k;
+    return element ? s + "[" + std::to_string(*element) + "]" : s;
+  }
+};
+
+ConfigError override_error(const Override& o, const std::string& problem) {
+  return ConfigError("--set", 0, o.key, o.value, problem);
+}
+
+std::vector<std::string> split_dots(std::string_view s) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = s.find('.', begin);
+    out.emplace_back(s.substr(begin, dot == std::string_view::npos ? std::string_view::npos : dot - begin));
+    if (dot == std::string_view::npos) return out;
+    begin = dot + 1;
+  }
+}
+
+// "gamma[2]" -> "gamma", 2. A malformed index is the override's error.
+std::optional<std::size_t> split_index(const Override& o, std::string& last) {
+  const std::size_t open = last.find('[');
+  if (open == std::string::npos) return std::nullopt;
+  const std::string digits = last.substr(open + 1, last.size() - open - 2);
+  if (last.back() != ']' || digits.empty() || digits.size() > 6 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    throw override_error(o, "malformed list index (KEY[i], i = 0, 1, ...)");
+  last.resize(open);
+  return static_cast<std::size_t>(std::stoul(digits));
+}
+
+bool is_controller_key(const std::string& key) {
+  return control::controller_schema().find(key) != nullptr;
+}
+
+// controllers.<name>.<rest>: the controller's own keys, or its parameters block.
+std::vector<std::string> controller_place(const Override& o, std::vector<std::string> keys,
+                                          const YAML::Node& case_tree) {
+  const std::string& name = keys[1];
+  const YAML::Node controllers = case_tree["controllers"];
+  if (!controllers.IsMap() || !controllers[name].IsDefined())
+    throw override_error(o, "controller '" + name + "' is not in the case file");
+  if (keys.size() < 3) return keys;
+  const std::string& first = keys[2];
+  if (first == "cycles" || first == "long_run_cycles" || first == "parameters") return keys;
+  std::string rest;
+  for (std::size_t i = 2; i < keys.size(); ++i) rest += (i > 2 ? "." : "") + keys[i];
+  std::vector<std::string> out = {"controllers", name, "parameters"};
+  if (!is_controller_key(rest) && is_controller_key(name + "." + rest)) out.push_back(name);  // own group
+  out.insert(out.end(), keys.begin() + 2, keys.end());
+  return out;
+}
+
+Place place_of(const Override& o, const YAML::Node& case_tree) {
+  Place p;
+  std::vector<std::string> keys = split_dots(o.key);
+  for (const std::string& k : keys)
+    if (k.empty()) throw override_error(o, "empty key segment");
+  p.element = split_index(o, keys.back());
+  if (document_of(o) == OverrideDocument::Actuators) {
+    if (keys.size() < 4) throw override_error(o, "names no actuator parameter (plant.actuators.J<n>.<key>)");
+    p.keys = {"actuators"};
+    p.keys.insert(p.keys.end(), keys.begin() + 2, keys.end());
+  } else if (o.key.compare(0, kControllersPrefix.size(), kControllersPrefix) == 0 && keys.size() >= 2) {
+    p.keys = controller_place(o, keys, case_tree);
+  } else {
+    p.keys = std::move(keys);
+  }
+  return p;
+}
+
+YAML::Node parse_value(const Override& o) {
+  try {
+    return YamlNode::parse(o.value, "--set " + o.key).raw();
+  } catch (const ConfigError& e) {
+    throw override_error(o, e.problem());
+  }
+}
+
+// The mapping that holds the last key of `p`, created on the way where missing (or null).
+YAML::Node parent_mapping(YAML::Node root, const Place& p, const Override& o) {
+  YAML::Node cur;
+  cur.reset(root);
+  std::string where;
+  for (std::size_t i = 0; i + 1 < p.keys.size(); ++i) {
+    const std::string& k = p.keys[i];
+    where += (where.empty() ? "" : ".") + k;
+    YAML::Node next = cur[k];
+    if (!next.IsDefined() || next.IsNull()) {
+      cur[k] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[k]);
+    }
+    if (!next.IsMap()) throw override_error(o, "'" + where + "' is not a mapping in the file");
+    cur.reset(next);
+  }
+  return cur;
+}
+
+void set_place(YAML::Node root, const Place& p, const Override& o) {
+  if (!root.IsMap()) throw override_error(o, "the document is not a mapping");
+  const YAML::Node value = parse_value(o);
+  YAML::Node parent = parent_mapping(root, p, o);
+  if (!p.element) {
+    parent[p.keys.back()] = value;
+    return;
+  }
+  YAML::Node list = parent[p.keys.back()];
+  if (!list.IsSequence() || list.size() <= *p.element)
+    throw override_error(o, "the file holds no list of at least " + std::to_string(*p.element + 1) +
+                                " values here; set the whole list (KEY=[...])");
+  list[*p.element] = value;
+}
+
+bool same_or_inside(const std::string& a, const std::string& b) {  // a is b or a field below b
+  return a.compare(0, b.size(), b) == 0 && (a.size() == b.size() || a[b.size()] == '.' || a[b.size()] == '[');
+}
+
+// A controller-schema key given without its place: say where it goes.
+std::string hint(const Override& o, const ConfigError& e) {
+  std::string key = o.key;
+  key = key.substr(0, key.find('['));
+  if (e.problem().compare(0, 11, "unknown key") != 0 || !is_controller_key(key)) return "";
+  return "; a controller parameter is parameters." + o.key + " (every controller) or controllers.<name>." + o.key;
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0 || eq + 1 == text.size())
+    throw UsageError("--set '" + std::string(text.substr(0, 80)) + "': expected KEY=VALUE, e.g. controllers.sofc.gamma=3");
+  Override o{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  if (o.key.find_first_of(" \t\n=") != std::string::npos)
+    throw UsageError("--set '" + std::string(text.substr(0, 80)) + "': a key has no spaces");
+  return o;
+}
+
+Overrides parse_overrides(const std::vector<std::string>& texts) {
+  Overrides out;
+  for (const std::string& t : texts) out.push_back(parse_override(t));
+  return out;
+}
+
+std::string override_text(const Override& o) { return o.key + "=" + o.value; }
+
+std::vector<std::string> override_texts(const Overrides& o) {
+  std::vector<std::string> out;
+  for (const Override& x : o) out.push_back(override_text(x));
+  return out;
+}
+
+OverrideDocument document_of(const Override& o) {
+  return o.key.compare(0, kActuatorPrefix.size(), kActuatorPrefix) == 0 ? OverrideDocument::Actuators
+                                                                          : OverrideDocument::Case;
+}
+
+void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocument document,
+                     const YAML::Node& case_tree) {
+  for (const Override& o : overrides)
+    if (document_of(o) == document) set_place(tree, place_of(o, case_tree), o);
+}
+
+ConfigError attribute_to_override(const ConfigError& e, const Overrides& overrides, OverrideDocument document,
+                                  const YAML::Node& case_tree) {
+  std::string all;
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {  // the last one set wins
+    if (document_of(*it) != document) continue;
+    all = override_text(*it) + (all.empty() ? "" : ", ") + all;
+    const std::string place = place_of(*it, case_tree).path();
+    if (same_or_inside(e.field(), place) || same_or_inside(place, e.field()))
+      return ConfigError("--set", 0, it->key, it->value, e.problem() + hint(*it, e));
+  }
+  if (all.empty()) return e;
+  return ConfigError(e.file(), e.line(), e.field(), e.value(), e.problem() + " (with --set " + all + ")");
+}
+
+}  // namespace armbench::experiment
