@@ -39,7 +39,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment identify render app)
+foreach(layer common control kinematics trajectory model plant experiment identify sweep render app)
   add_subdirectory(src/${layer})
 endforeach()
 

@@ -12,11 +12,12 @@ add_executable(armbench
   cmd_params.cpp
   cmd_readings.cpp
   cmd_reproduce.cpp
-  cmd_run.cpp)
+  cmd_run.cpp
+  cmd_sweep.cpp)
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench PRIVATE
   CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
-  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify armbench_warnings)
+  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify armbench_sweep armbench_warnings)
 if(ARMBENCH_BUILD_RENDER)
   target_sources(armbench PRIVATE cmd_render.cpp)
   target_link_libraries(armbench PRIVATE armbench_render)

@@ -130,29 +130,20 @@ void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) 
   }
 }
 
-// One job: every cycle of one controller, its learned state carried across cycles and saved after
-// the reported cycle and (long runs) after the last. Exceptions are kept for the caller.
+// One job: run_controller_cycles with the case's initial state and progress lines. Exceptions are
+// kept for the caller.
 void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, Job& job) {
   try {
     const ControllerRun& run = *job.run;
-    plant::RobotPlant plant(p.robot, p.actuators, popt);
-    std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
-    if (job.initial_state) load_initial_state(*controller, p.cfg, *job.initial_state);
-    const int total = run.total_cycles();
-    for (int c = 1; c <= total; ++c) {
-      job.cycles.push_back(run_cycle(plant, *controller, p.ref, run.name, c));
-      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
-                    ": RMS " + rms_summary(p.cfg.name, job.cycles.back()));
-      std::ostringstream state;
-      if (c == run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_reported = state.str();
-      }
-      if (c == total && total != run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_final = state.str();
-      }
-    }
+    std::function<void(control::Controller&)> load;
+    if (job.initial_state) load = [&](control::Controller& c) { load_initial_state(c, p.cfg, *job.initial_state); };
+    ControllerCycles out = run_controller_cycles(p.robot, p.actuators, popt, p.ref, run, load, [&](const CycleRecord& r) {
+      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(r.cycle) + "/" +
+                    std::to_string(run.total_cycles()) + ": RMS " + rms_summary(p.cfg.name, r));
+    });
+    job.cycles = std::move(out.cycles);
+    job.learned_reported = std::move(out.learned_reported);
+    job.learned_final = std::move(out.learned_final);
   } catch (...) {
     job.error = std::current_exception();
   }
@@ -228,6 +219,31 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
 }
 
 }  // namespace
+
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& popt, const ReferenceTable& ref,
+                                       const ControllerRun& run, const std::function<void(control::Controller&)>& load_state,
+                                       const std::function<void(const CycleRecord&)>& after_cycle) {
+  ControllerCycles out;
+  plant::RobotPlant plant(robot, actuators, popt);
+  std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
+  if (load_state) load_state(*controller);
+  const int total = run.total_cycles();
+  for (int c = 1; c <= total; ++c) {
+    out.cycles.push_back(run_cycle(plant, *controller, ref, run.name, c));
+    if (after_cycle) after_cycle(out.cycles.back());
+    std::ostringstream state;
+    if (c == run.cycles) {
+      controller->save_learned_state(state);
+      out.learned_reported = state.str();
+    }
+    if (c == total && total != run.cycles) {
+      controller->save_learned_state(state);
+      out.learned_final = state.str();
+    }
+  }
+  return out;
+}
 
 void validate_case_inputs(const CaseConfig& cfg) {
   const model::RobotModel robot = model::load_urdf(cfg.urdf.string());

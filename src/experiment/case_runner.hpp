@@ -21,8 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/reference.hpp"
+#include "plant/plant_options.hpp"
 
 namespace armbench::experiment {
 
@@ -55,6 +58,20 @@ struct CaseResult {
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+/// What one job of run_case does, for other runners (sweeps): every cycle of `run` (total_cycles())
+/// in sequence on its own plant, the learned state carried across cycles; `load_state` (when set)
+/// loads the initial learned state into the new controller; `after_cycle` sees each record.
+struct ControllerCycles {
+  std::vector<CycleRecord> cycles;
+  std::string learned_reported;  ///< after cycle run.cycles (what later cases load)
+  std::string learned_final;     ///< after the last cycle, when a long run went beyond run.cycles
+};
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& plant_options, const ReferenceTable& ref,
+                                       const ControllerRun& run,
+                                       const std::function<void(control::Controller&)>& load_state = {},
+                                       const std::function<void(const CycleRecord&)>& after_cycle = {});
 
 /// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
 /// actuator files, the reference trajectory (reachability, joint limits), the construction of

@@ -1,6 +1,6 @@
 #pragma once
 // The `--out` policy shared by every command that writes a results directory (run, reproduce,
-// render, armbench-rt): what may be replaced, what is refused.
+// render, sweep, armbench-rt): what may be replaced, what is refused.
 //
 // Inputs : the --out path, the kind of output the command writes, whether --force was given, and
 //          every input file the command reads.
@@ -23,7 +23,7 @@
 namespace armbench::experiment {
 
 /// What a results directory holds; written as "armbench_output" into its manifest.json.
-enum class OutputKind { run, reproduce, render };
+enum class OutputKind { run, reproduce, render, sweep };
 
 const char* output_kind_name(OutputKind kind);
 

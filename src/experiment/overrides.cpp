@@ -5,6 +5,8 @@
 
 #include "common/strict_yaml.hpp"
 #include "control/controller_schema.hpp"
+#include "model/actuator_schema.hpp"
+#include "plant/plant_options_schema.hpp"
 #include "experiment/cli_support.hpp"
 
 namespace armbench::experiment {
@@ -174,6 +176,36 @@ std::vector<std::string> override_texts(const Overrides& o) {
 OverrideDocument document_of(const Override& o) {
   return o.key.compare(0, kActuatorPrefix.size(), kActuatorPrefix) == 0 ? OverrideDocument::Actuators
                                                                           : OverrideDocument::Case;
+}
+
+namespace {
+template <class Config>
+OverrideParameter declared(const params::Schema<Config>& schema, const std::string& key) {
+  try {
+    const auto [p, element] = schema.resolve(key);
+    return {&p->spec, p->type};
+  } catch (const params::ParameterError&) {
+    return {};
+  }
+}
+}  // namespace
+
+OverrideParameter override_parameter(const std::string& key) {
+  const std::vector<std::string> keys = split_dots(key);
+  auto rest = [&](std::size_t from) {
+    std::string s;
+    for (std::size_t i = from; i < keys.size(); ++i) s += (i > from ? "." : "") + keys[i];
+    return s;
+  };
+  if (document_of({key, ""}) == OverrideDocument::Actuators) return declared(model::actuator_schema(), rest(2));
+  if (keys.size() >= 2 && keys[0] == "plant") return declared(plant::plant_options_schema(), rest(1));
+  if (keys.size() >= 2 && keys[0] == "parameters") return declared(control::controller_schema(), rest(1));
+  if (keys.size() >= 3 && keys[0] == "controllers") {
+    const std::size_t from = keys[2] == "parameters" ? 3 : 2;
+    const OverrideParameter p = declared(control::controller_schema(), rest(from));
+    return p.spec || from == 3 ? p : declared(control::controller_schema(), keys[1] + "." + rest(2));
+  }
+  return {};
 }
 
 void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocument document,

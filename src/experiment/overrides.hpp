@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "common/config_error.hpp"
+#include "common/parameter_spec.hpp"
 
 namespace armbench::experiment {
 
@@ -57,6 +58,15 @@ std::vector<std::string> override_texts(const Overrides& o);
 /// Which YAML document an override edits.
 enum class OverrideDocument { Case, Actuators };
 OverrideDocument document_of(const Override& o);
+
+/// The schema declaration behind a key (bounds, type), or nullptr for a case key outside the schemas
+/// (seed, trajectory.*) or a key no schema declares. `parameters.<k>` and `controllers.<n>.<k>`:
+/// the controller schema; `plant.actuators.J<n>.<k>`: the actuator schema; `plant.<k>`: the plant's.
+struct OverrideParameter {
+  const params::Spec* spec = nullptr;
+  params::Type type = params::Type::Real;
+};
+OverrideParameter override_parameter(const std::string& key);
 
 /// Sets the overrides of `document` in `tree` (the root of that document; YAML::Node shares, so
 /// the caller's tree changes), in order. `case_tree` is the case document, consulted for the

@@ -24,7 +24,7 @@ void check_not_diverged(const JointSample& measured, double t, const std::string
                   "the simulation diverged: joint J%zu = %.6g %s at t = %.4f s (controller %s, cycle %d); "
                   "check the masses, inertias and stiffnesses of the model files",
                   j + 1, measured[j], j == 0 ? "mm" : "deg", t, controller.c_str(), cycle);
-    throw std::runtime_error(buf);
+    throw SimulationDiverged(buf);
   }
 }
 

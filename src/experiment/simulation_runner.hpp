@@ -11,6 +11,7 @@
 // Output : CycleRecord (reference, measured, command and its fuzzy/network parts; for workspace
 //          cases the tool point of the reference path and of the measured joints, mm).
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "control/controller.hpp"
@@ -19,6 +20,12 @@
 #include "plant/robot_plant.hpp"
 
 namespace armbench::experiment {
+
+/// Thrown by run_cycle when a joint leaves any physical range (non-finite or beyond 1e4 mm/deg).
+class SimulationDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Called after the controller's update of sample k (for tools that read its internals).
 using SampleObserver = std::function<void(std::size_t k)>;
