@@ -15,3 +15,9 @@ add_test(NAME sweep.cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch_sweep_cli)
 set_tests_properties(sweep.cli PROPERTIES LABELS "sweep;cli" TIMEOUT 300)
+
+add_test(NAME sweep.slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch_sweep_slurm)
+set_tests_properties(sweep.slurm PROPERTIES LABELS "sweep;slurm" TIMEOUT 180 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE)
