@@ -4,6 +4,7 @@
 //   manifest.json   "tool": "armbench", "armbench_output": "sweep", "sweep", "sweep_file",
 //                   "sweep_sha256" (shards, resumed runs and merges must agree on it), "points"
 //                   (the count), "columns" (the axis columns), plus make_manifest's provenance
+//                   (argv, git, build, machine, input_files: the sweep file, library versions)
 //   points/         one .csv (the point's table rows) and one .json (its manifest; written last,
 //                   it marks the point done) per finished point, each written atomically
 //   table.csv       the header and every point's rows in point order (sweep_table.hpp)
