@@ -46,31 +46,37 @@ void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
   }
 }
 
+// Declares run's options into args; returns --controllers, whose presence (even as '') matters.
+CLI::Option* add_run_options(CLI::App* cmd, RunArgs& args) {
+  cmd->footer(armbench::app::kExitCodeFooter);
+  cmd->add_option("case", args.case_file, "case YAML, e.g. experiments/case1.yaml")->required();
+  cmd->add_option("--out", args.out,
+                  "new results directory (an existing one only with --force, and only a previous run's)")
+      ->required();
+  cmd->add_flag("--force", args.force, "replace --out when it holds a previous armbench run output");
+  CLI::Option* controllers_option =
+      cmd->add_option("--controllers", args.controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
+  cmd->add_option("--cycles", args.cycles, "run exactly N learning cycles per controller (no long run), 1..1000")
+      ->check(armbench::app::plain_integer(1, 1000));  // the case file's own bound (case_config.cpp)
+  cmd->add_option("--seed", args.seed, "override the case's seed")
+      ->check(armbench::app::plain_integer(0, static_cast<std::uint64_t>(std::numeric_limits<long long>::max())));
+  cmd->add_option("--actuators", args.actuators, "drive-train model instead of the case's model.actuators");
+  armbench::app::add_set_option(cmd, args.sets);
+  cmd->add_option("--initial-state", args.initial_state,
+                  "directory with learned_<controller>.txt (overrides initial_state_from)");
+  cmd->add_option("--check-thresholds", args.check_thresholds,
+                  "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
+  cmd->add_option("--jobs", args.jobs, "controller runs in parallel (default 2)")
+      ->check(armbench::app::plain_integer(1, 64));
+  cmd->add_flag("--quiet", args.quiet, "no progress on stderr");
+  cmd->add_flag("--no-render", args.no_render, "skip the stills / frames / video");
+  return controllers_option;
+}
+
 std::function<int()> setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
-  cmd->footer(armbench::app::kExitCodeFooter);
-  cmd->add_option("case", args->case_file, "case YAML, e.g. experiments/case1.yaml")->required();
-  cmd->add_option("--out", args->out,
-                  "new results directory (an existing one only with --force, and only a previous run's)")
-      ->required();
-  cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench run output");
-  CLI::Option* controllers_option =
-      cmd->add_option("--controllers", args->controllers, "comma-separated subset, e.g. sofc,sfrbfnc");
-  cmd->add_option("--cycles", args->cycles, "run exactly N learning cycles per controller (no long run), 1..1000")
-      ->check(armbench::app::plain_integer(1, 1000));  // the case file's own bound (case_config.cpp)
-  cmd->add_option("--seed", args->seed, "override the case's seed")
-      ->check(armbench::app::plain_integer(0, static_cast<std::uint64_t>(std::numeric_limits<long long>::max())));
-  cmd->add_option("--actuators", args->actuators, "drive-train model instead of the case's model.actuators");
-  armbench::app::add_set_option(cmd, args->sets);
-  cmd->add_option("--initial-state", args->initial_state,
-                  "directory with learned_<controller>.txt (overrides initial_state_from)");
-  cmd->add_option("--check-thresholds", args->check_thresholds,
-                  "thresholds YAML; exit 3 when a bound is exceeded (table on stdout)");
-  cmd->add_option("--jobs", args->jobs, "controller runs in parallel (default 2)")
-      ->check(armbench::app::plain_integer(1, 64));
-  cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
-  cmd->add_flag("--no-render", args->no_render, "skip the stills / frames / video");
+  CLI::Option* controllers_option = add_run_options(cmd, *args);
   return [args, controllers_option]() -> int {
     experiment::RunOptions o;
     o.out = args->out;
