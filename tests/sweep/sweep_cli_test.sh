@@ -26,6 +26,10 @@ check "jobs 1 and 2: one table" cmp "$S/j1/table.csv" "$S/j2/table.csv"
 rows=$(($(wc -l < "$S/j1/table.csv") - 1))
 check "8 points x (pid + sofc) x 6 joints = 96 rows ($rows)" test "$rows" = 96
 check "8 point manifests" test "$(ls "$S/j1/points"/*.json | wc -l)" = 8
+# A point's manifest names the `armbench run` that redoes it: the same rows.
+rerun=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["cases"][0]["rerun"])' "$S/j1/points/p000005.json")
+(cd "$S" && eval "\"$A\"${rerun#armbench} --quiet")
+check "point 5's rerun command gives its rows" diff <(tail -n +2 "$S/sweep_point_5/case1/metrics.csv") <(cut -d, -f5-14 "$S/j1/points/p000005.csv")
 for i in 1 2 3; do check "shard $i/3" "$A" sweep "$tiny" --out "$S/shard$i" --shard "$i/3" --jobs 1 --quiet; done
 check "no table from a shard" test ! -e "$S/shard1/table.csv"
 status 2 "2 point(s) missing: 2, 5" "$A" sweep merge "$S/shard1" "$S/shard2" --out "$S/partial"
