@@ -122,7 +122,7 @@ void add_slurm(CLI::App* sweep_cmd, const std::shared_ptr<SlurmArgs>& s) {
   slurm->add_option("--cpus-per-task", s->cpus, "threads per task (--jobs of each shard)")->check(app::plain_integer(1, 1024));
   slurm->add_option("--partition", s->partition, "Slurm partition");
   slurm->add_option("--time", s->time, "time limit per task, e.g. 00:30:00");
-  slurm->add_option("--sbatch-arg", s->sbatch_args, "extra #SBATCH line, repeatable, e.g. --mem=4G")
+  slurm->add_option("--sbatch-arg", s->sbatch_args, "extra #SBATCH line, repeatable; write it as --sbatch-arg=--mem=4G")
       ->allow_extra_args(false);
   slurm->add_option("--sbatch", s->sbatch, "the sbatch program (default: sbatch on PATH)");
   slurm->add_flag("--dry-run", s->dry_run, "print the two scripts, submit and create nothing");

@@ -48,11 +48,10 @@ check "resumed table = local table" cmp "$S/j1/table.csv" "$S/j2/table.csv"
 # Refusals, before anything runs.
 status 1 "expected I/N" "$A" sweep "$tiny" --out "$S/bad_shard" --shard 4/3
 check "nothing written for a bad shard" test ! -e "$S/bad_shard"
-sed 's/values: \[0.3, 3\]/values: [0.3, 2]/' "$tiny" > "$SRC/tests/sweep/data/other_$$.yaml"
-"$A" sweep "$SRC/tests/sweep/data/other_$$.yaml" --out "$S/other" --shard 1/8 --quiet >/dev/null 2>&1
+sed -e 's/values: \[0.3, 3\]/values: [0.3, 2]/' -e "s#\.\./\.\./\.\./experiments/#$SRC/experiments/#" "$tiny" > "$S/other.yaml"
+"$A" sweep "$S/other.yaml" --out "$S/other" --shard 1/8 --quiet >/dev/null 2>&1
 status 2 "a shard of another sweep file" "$A" sweep merge "$S/j1" "$S/other" --out "$S/mixed"
-status 2 "pass --force to replace it" "$A" sweep "$SRC/tests/sweep/data/other_$$.yaml" --out "$S/j1" --quiet
-rm -f "$SRC/tests/sweep/data/other_$$.yaml"
+status 2 "pass --force to replace it" "$A" sweep "$S/other.yaml" --out "$S/j1" --quiet
 check "the refused sweep left j1 as it was" cmp "$S/j1/table.csv" "$S/merged/table.csv"
 status 2 "nothing was written or removed" "$A" sweep "$tiny" --out "$SRC/tests/sweep" --quiet
 

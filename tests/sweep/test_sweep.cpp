@@ -121,14 +121,17 @@ TEST(SweepSpec, PreparedPointsCarryEveryOverride) {
   EXPECT_EQ(c.ref, s.points[0].cases[0].ref) << "no point changes the reference: it is shared";
 }
 
-// A sweep file derived from tiny.yaml with one line replaced; the ConfigError it is refused with.
+// A sweep file derived from tiny.yaml with one line replaced (written to the working directory, so
+// the source tree is never touched); the ConfigError it is refused with.
 std::string refusal(const std::string& from, const std::string& to) {
   std::ifstream in(tiny());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find(from);
   if (at == std::string::npos) return "fixture: '" + from + "' not in tiny.yaml";
   text.replace(at, from.size(), to);
-  const fs::path file = tiny().parent_path() / ("bad_" + std::to_string(std::hash<std::string>{}(to)) + ".yaml");
+  for (auto rel = text.find("../../../experiments/"); rel != std::string::npos; rel = text.find("../../../experiments/"))
+    text.replace(rel, 21, (source_dir() / "experiments").string() + "/");  // the copy lives in the build tree
+  const fs::path file = fs::current_path() / ("bad_" + std::to_string(std::hash<std::string>{}(to)) + ".yaml");
   std::ofstream(file) << text;
   try {
     prepare_sweep(file);
