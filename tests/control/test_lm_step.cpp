@@ -1,9 +1,11 @@
 // Levenberg-Marquardt: push-through form == textbook form; on a fixed regression problem the
 // online LM lowers the cost monotonically and needs several times fewer samples than steepest
-// descent to reach the same cost.
+// descent to reach the same cost. The diagonal damped solve equals the Cholesky solve bit for bit.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <random>
@@ -188,4 +190,29 @@ TEST(LmStep, StreamingLmTracksWithinTheFirstWindows) {
   std::printf("[ LM vs SD ] stream, windowed a-priori cost < 1e-3: LM after %zu windows, best SD after %zu\n", lm,
               sd_best);
   EXPECT_LE(lm, 2u);
+}
+
+TEST(LmStep, DiagonalSolveIsTheCholeskySolveBitForBit) {
+  // solve_damped's diagonal form (rbfn.train weights) must give exactly what Eigen's LLT gives on
+  // the same diagonal matrix, so that results stay byte-identical; also where it fails.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> exponent(-12.0, 6.0), sign(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Index n = 1 + trial % kMaxNetworkOutputs;
+    SmallMatrix A = SmallMatrix::Zero(n, n);
+    SmallVector rhs(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      A(j, j) = trial % 97 == 0 && j == 0 ? -1e-3 : std::pow(10.0, exponent(rng));  // some not positive
+      rhs[j] = sign(rng) * std::pow(10.0, exponent(rng));
+    }
+    const double mu = trial % 5 == 0 ? 0.0 : std::pow(10.0, exponent(rng));
+    SmallVector y_llt, y_diag;
+    const bool ok_llt = solve_damped(A, mu, rhs, false, y_llt);
+    const bool ok_diag = solve_damped(A, mu, rhs, true, y_diag);
+    ASSERT_EQ(ok_llt, ok_diag) << "trial " << trial;
+    if (!ok_llt) continue;
+    for (Eigen::Index j = 0; j < n; ++j)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(y_llt[j]), std::bit_cast<std::uint64_t>(y_diag[j]))
+          << "trial " << trial << " j " << j << ": " << y_llt[j] << " vs " << y_diag[j];
+  }
 }

@@ -1,7 +1,9 @@
 // RBFN (eq. 3) with bounded output: analytic Jacobian vs central differences, the structured
-// LM step vs the textbook form on the network's own Jacobian, and widths kept positive.
+// LM step vs the textbook form on the network's own Jacobian, widths kept positive, and the
+// weights-only step's diagonal Gram and fused candidate pass.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -77,6 +79,49 @@ TEST(RbfNetwork, StructuredGramAndStepEqualTheTextbookStepOnTheDenseJacobian) {
   const Eigen::VectorXd step = Eigen::Map<const Eigen::VectorXd>(net.parameters().data(), 640) - before;
   const Eigen::VectorXd textbook = lm_step_textbook(-G, e, mu);
   EXPECT_LT((step - textbook).norm(), 1e-9 * textbook.norm());
+}
+
+TEST(RbfNetwork, WeightsOnlyGramIsThatOfTheWeightColumns) {
+  // rbfn.train weights: G keeps only the weight columns, so G G^T is diagonal (exact zeros off it).
+  RbfnParams p = spread_params();
+  p.train = RbfnTrain::Weights;
+  NetworkState learned;
+  RbfNetwork net(10, 5, p, learned);
+  std::mt19937_64 rng(13);
+  const auto x = random_input(rng, 10);
+  const Eigen::MatrixXd Gw = net.output_jacobian(x).leftCols(40 * 5);  // also evaluates at x
+  SmallMatrix A(5, 5);
+  net.gram(1.0, A);
+  ASSERT_TRUE(net.gram_is_diagonal());
+  const Eigen::MatrixXd GGt = Gw * Gw.transpose();
+  for (Eigen::Index j = 0; j < 5; ++j)
+    for (Eigen::Index k = 0; k < 5; ++k) EXPECT_TRUE(j == k || A(j, k) == 0.0) << j << ", " << k;
+  EXPECT_LT((Eigen::MatrixXd(A) - GGt).norm(), 1e-12 * GGt.norm());
+}
+
+TEST(RbfNetwork, WeightsOnlyCandidateOutputIsTheForwardPassAtTheCandidate) {
+  // propose() sums the candidate's O as it forms the weights; that must be, bit for bit, the
+  // forward pass at the accepted parameters (the same sums in the same order).
+  RbfnParams p = spread_params();
+  p.train = RbfnTrain::Weights;
+  NetworkState learned;
+  RbfNetwork net(10, 5, p, learned);
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g(0.0, 0.3);
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto x = random_input(rng, 10);
+    net.evaluate(x);
+    SmallVector y(5);
+    for (Eigen::Index j = 0; j < 5; ++j) y[j] = g(rng);
+    ASSERT_TRUE(net.propose(1.0, y));
+    std::array<double, 5> u_candidate{};
+    ASSERT_TRUE(net.evaluate_candidate(u_candidate));
+    const Eigen::VectorXd before = learned.theta;
+    net.accept_candidate();
+    EXPECT_TRUE(learned.theta.tail(640 - 200) == before.tail(640 - 200));  // centres, widths kept
+    const auto u = net.evaluate(x);
+    for (std::size_t j = 0; j < 5; ++j) ASSERT_EQ(u[j], u_candidate[j]) << "trial " << trial << " j " << j;
+  }
 }
 
 TEST(RbfNetwork, PaperInitialisationWithRawInputsHasVanishingGaussians) {

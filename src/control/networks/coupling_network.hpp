@@ -51,6 +51,7 @@ class CouplingNetwork {
 
   // lm_online_step() interface
   void gram(double gain, SmallMatrix& A) const noexcept;
+  bool gram_is_diagonal() const noexcept { return false; }
   bool propose(double gain, const SmallVector& y) noexcept;
   bool evaluate_candidate(std::span<double> u_candidate) const noexcept;
   void accept_candidate() noexcept { learned_.theta.swap(candidate_); }

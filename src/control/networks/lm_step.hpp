@@ -81,12 +81,38 @@ struct LmOutcome {
   bool non_finite = false;   ///< a candidate was non-finite (rejected)
 };
 
+/// y = (A + mu I)^-1 rhs by Cholesky (the n x n solve of the push-through form). False if
+/// A + mu I is not positive definite or y is not finite. With `diagonal` (A diagonal) the factor
+/// is l_j = sqrt(A_jj + mu) and the two triangular solves give y_j = (rhs_j / l_j) / l_j: the
+/// operations Eigen's LLT performs on a diagonal matrix (its other terms are exact zeros), so y
+/// is the same bit for bit, without the factorisation's and the solves' loops.
+inline bool solve_damped(const SmallMatrix& A, double mu, const SmallVector& rhs, bool diagonal,
+                         SmallVector& y) noexcept {
+  const Eigen::Index n = A.rows();
+  y.resize(n);
+  if (diagonal) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = A(j, j) + mu;
+      if (d <= 0.0) return false;  // LLT's test: not positive definite
+      const double l = std::sqrt(d);
+      y[j] = rhs[j] / l / l;
+    }
+    return y.allFinite();
+  }
+  SmallMatrix S = A;
+  S.diagonal().array() += mu;
+  const Eigen::LLT<SmallMatrix> llt(S);
+  y = llt.solve(rhs);
+  return llt.info() == Eigen::Success && y.allFinite();
+}
+
 /// The online LM step on a network `net` that has just been evaluated at the current input.
 /// Net provides (all noexcept, allocation-free):
 ///   std::size_t num_outputs() const;
 ///   void gram(double gain, SmallMatrix& A) const;   // A = G G^T, G = gain * du/dtheta
+///   bool gram_is_diagonal() const;                   // A is diagonal by construction
 ///   bool propose(double gain, const SmallVector& y); // candidate = theta + G^T y (projected); false if non-finite
-///   bool evaluate_candidate(std::span<double> u_candidate) const; // false if non-finite
+///   bool evaluate_candidate(std::span<double> u_candidate) const; // false if non-finite (after propose)
 ///   void accept_candidate();
 ///   std::span<const double> output() const;         // u(theta) at the current input
 /// scratch must have net.num_outputs() entries.
@@ -103,17 +129,15 @@ LmOutcome lm_online_step(Net& net, std::span<const double> e, double& mu, const 
 
   SmallMatrix A(n, n);
   net.gram(s.forward_gain, A);
+  const bool diagonal = net.gram_is_diagonal();
   SmallVector rhs(n);
   for (Eigen::Index j = 0; j < n; ++j) rhs[j] = e[j];
+  SmallVector y(n);
   const std::span<const double> u = net.output();
   for (std::size_t attempt = 0; attempt < s.max_tries; ++attempt) {
     ++out.tries;
-    SmallMatrix S = A;
-    S.diagonal().array() += mu;
     // (G G^T + mu I) y = e; the candidate is theta + G^T y (push-through form of eq. 5).
-    const Eigen::LLT<SmallMatrix> llt(S);
-    const SmallVector y = llt.solve(rhs);
-    bool ok = llt.info() == Eigen::Success && y.allFinite() && net.propose(s.forward_gain, y) &&
+    bool ok = solve_damped(A, mu, rhs, diagonal, y) && net.propose(s.forward_gain, y) &&
               net.evaluate_candidate(u_candidate);
     double cost = 0.0;
     if (ok) {

@@ -88,26 +88,28 @@ std::span<const double> RbfNetwork::evaluate(std::span<const double> x) noexcept
 }
 
 void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
+  const auto n = static_cast<Eigen::Index>(n_);
+  A.resize(n, n);
+  if (params_.train == RbfnTrain::Weights) {
+    gram_weights(gain, A);
+    return;
+  }
   const double* w = learned_.theta.data();
   const double* sigma = w + s_ * n_ + s_ * m_;
   // Accumulated in a plain array (the lower triangle, row-major): the sum runs over every neuron
   // for n (n + 1) / 2 entries, and Eigen's dynamic-size element access costs more than the FMA.
   double lower[kMaxNetworkOutputs * kMaxNetworkOutputs] = {};
   double hh = 0.0;
-  const bool all = params_.train == RbfnTrain::All;  // weights only: G has no centre/width columns
   for (std::size_t i = 0; i < s_; ++i) {
     const double hi = h_[static_cast<Eigen::Index>(i)];
     const double d2 = d2_[static_cast<Eigen::Index>(i)];
     const double s2 = sigma[i] * sigma[i];
     hh += hi * hi;
-    if (!all) continue;
     const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
     const double* wi = w + i * n_;
     for (std::size_t j = 0; j < n_; ++j)
       for (std::size_t k = 0; k <= j; ++k) lower[j * kMaxNetworkOutputs + k] += wi[j] * wi[k] * ci;
   }
-  const auto n = static_cast<Eigen::Index>(n_);
-  A.resize(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     double* row = lower + j * kMaxNetworkOutputs;
     row[j] += hh;
@@ -116,6 +118,18 @@ void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
       A(k, j) = A(j, k);
     }
   }
+}
+
+void RbfNetwork::gram_weights(double gain, SmallMatrix& A) const noexcept {
+  // G has no centre/width columns: G G^T = diag(s_j^2 sum_i h_i^2), the terms gram() forms for
+  // every output with c_i = 0 (the same operations on the diagonal; the rest exact zeros).
+  double hh = 0.0;
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    hh += hi * hi;
+  }
+  A.setZero();
+  for (Eigen::Index j = 0; j < A.rows(); ++j) A(j, j) = hh * (gain * gain * slope_[j] * slope_[j]);
 }
 
 void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) const noexcept {
@@ -148,15 +162,15 @@ void RbfNetwork::apply_transpose(double gain, const double* y, double* dtheta) c
 bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
   // candidate = theta + G^T y (eqs. 11-13) in one pass: the structured product of apply_transpose
   // (eqs. 7-9) added as it is formed, with the same operations in the same order.
+  double sy[kMaxNetworkOutputs];
+  for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
+  if (params_.train == RbfnTrain::Weights) return propose_weights(sy);  // reading R8 "weights"
   const double* w = learned_.theta.data();
   const double* z = w + s_ * n_;
   const double* sigma = z + s_ * m_;
   double* cw = candidate_.data();
   double* cz = cw + s_ * n_;
   double* csigma = cz + s_ * m_;
-  double sy[kMaxNetworkOutputs];
-  for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
-  const bool all = params_.train == RbfnTrain::All;  // reading R8 "weights": centres and widths kept
   const double* x = x_.data();
   bool finite = true;
   for (std::size_t i = 0; i < s_; ++i) {
@@ -165,47 +179,66 @@ bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
     double gi = 0.0;
     for (std::size_t j = 0; j < n_; ++j) {
       const double v = wi[j] + sy[j] * hi;  // eq. 7 + eq. 11
-      finite = finite && std::isfinite(v);
+      finite &= std::isfinite(v);
       cw[i * n_ + j] = v;
       gi += wi[j] * sy[j];
     }
     const double* zi = z + i * m_;
-    if (!all) {
-      for (std::size_t k = 0; k < m_; ++k) cz[i * m_ + k] = zi[k];
-      csigma[i] = sigma[i];
-      continue;
-    }
     const double a = gi * hi / (sigma[i] * sigma[i]);
     for (std::size_t k = 0; k < m_; ++k) {
       const double v = zi[k] + a * (x[k] - zi[k]);  // eq. 8 + eq. 12
-      finite = finite && std::isfinite(v);
+      finite &= std::isfinite(v);
       cz[i * m_ + k] = v;
     }
     const double v = std::max(sigma[i] + a * d2_[static_cast<Eigen::Index>(i)] / sigma[i], params_.min_width);
-    finite = finite && std::isfinite(v);  // eq. 9 + eq. 13, widths kept >= min_width
+    finite &= std::isfinite(v);  // eq. 9 + eq. 13, widths kept >= min_width
     csigma[i] = v;
   }
   return finite;
 }
 
-bool RbfNetwork::evaluate_candidate(std::span<double> u_candidate) const noexcept {
-  if (params_.train == RbfnTrain::Weights) {
-    // Centres and widths are those of the last evaluate(), so are the Gaussians h_i: only
-    // O_j = sum_i w_ij h_i is recomputed (the same sums in the same order as forward()).
-    double* O = O_c_.data();
-    const double* w = candidate_.data();
-    for (std::size_t j = 0; j < n_; ++j) O[j] = 0.0;
-    for (std::size_t i = 0; i < s_; ++i) {
-      const double hi = h_[static_cast<Eigen::Index>(i)];
-      for (std::size_t j = 0; j < n_; ++j) O[j] += w[i * n_ + j] * hi;
+bool RbfNetwork::propose_weights(const double* sy) noexcept {
+  // Only the weights move (eq. 7 + eq. 11); centres and widths stay theta's, so the candidate's
+  // Gaussians are h of the last evaluate() and its O_j = sum_i w'_ij h_i is summed here, as each
+  // w'_ij is formed, in forward()'s order (evaluate_candidate() then only applies the output layer).
+  const double* __restrict w = learned_.theta.data();
+  double* __restrict cw = candidate_.data();
+  double O[kMaxNetworkOutputs] = {};
+  for (std::size_t i = 0; i < s_; ++i) {
+    const double hi = h_[static_cast<Eigen::Index>(i)];
+    for (std::size_t j = 0; j < n_; ++j) {  // independent in j: vectorisable, same rounding
+      const double v = w[i * n_ + j] + sy[j] * hi;
+      cw[i * n_ + j] = v;
+      O[j] += v * hi;  // eq. 3 at the candidate
     }
-    output_layer(O, u_candidate.data());
-  } else {
-    forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
   }
+  // A non-finite weight makes its O_j non-finite (0 <= h_i <= 1: inf h = inf, inf 0 = NaN, and
+  // inf or NaN stays so in the sum), so the weights are scanned only when some O_j is not finite.
+  bool finite = true;
+  for (std::size_t j = 0; j < n_; ++j) {
+    finite = finite && std::isfinite(O[j]);
+    O_c_[static_cast<Eigen::Index>(j)] = O[j];
+  }
+  return finite || candidate_.head(static_cast<Eigen::Index>(s_ * n_)).allFinite();
+}
+
+bool RbfNetwork::evaluate_candidate(std::span<double> u_candidate) const noexcept {
+  if (params_.train == RbfnTrain::Weights)
+    output_layer(O_c_.data(), u_candidate.data());  // O of the candidate: propose_weights()
+  else
+    forward(candidate_.data(), h_c_.data(), d2_c_.data(), O_c_.data(), u_candidate.data());
   for (std::size_t j = 0; j < n_; ++j)
     if (!std::isfinite(u_candidate[j])) return false;
   return true;
+}
+
+void RbfNetwork::accept_candidate() noexcept {
+  if (params_.train == RbfnTrain::Weights) {
+    // The candidate holds new weights only (propose_weights()); theta keeps its centres and widths.
+    std::copy_n(candidate_.data(), s_ * n_, learned_.theta.data());
+    return;
+  }
+  learned_.theta.swap(candidate_);
 }
 
 LmOutcome RbfNetwork::train_lm(std::span<const double> e) noexcept {

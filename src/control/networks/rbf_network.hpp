@@ -76,13 +76,18 @@ class RbfNetwork {
   void gram(double gain, SmallMatrix& A) const noexcept;
   bool propose(double gain, const SmallVector& y) noexcept;
   bool evaluate_candidate(std::span<double> u_candidate) const noexcept;
-  void accept_candidate() noexcept { learned_.theta.swap(candidate_); }
+  void accept_candidate() noexcept;
+  /// G G^T is diagonal (rbfn.train weights), so lm_online_step() solves it without a Cholesky.
+  bool gram_is_diagonal() const noexcept { return params_.train == RbfnTrain::Weights; }
   /// dtheta = gain * G^T y at the last evaluate() input (the structured product; no G is formed).
   void apply_transpose(double gain, const double* y, double* dtheta) const noexcept;
 
  private:
   // Forward pass with parameters p at input x_; writes h, d2, O, u (u_out) and optionally s.
   void forward(const double* p, double* h, double* d2, double* O, double* u_out) const noexcept;
+  // The rbfn.train weights forms of gram() and propose() (sy_j = gain s_j y_j).
+  void gram_weights(double gain, SmallMatrix& A) const noexcept;
+  bool propose_weights(const double* sy) noexcept;
   // u = U tanh(O / U), or O (rbfn.output_layer linear).
   void output_layer(const double* O, double* u_out) const noexcept;
 
@@ -91,7 +96,7 @@ class RbfNetwork {
   NetworkState& learned_;  // theta, mu: the caller's learned state
   Eigen::VectorXd candidate_;
   Eigen::VectorXd x_, h_, d2_, O_, u_, slope_, g_;  // caches of the last evaluate()
-  mutable Eigen::VectorXd h_c_, d2_c_, O_c_;        // scratch of evaluate_candidate()
+  mutable Eigen::VectorXd h_c_, d2_c_, O_c_;        // the candidate's forward pass (O_c_: propose_weights())
 };
 
 }  // namespace armbench::control
