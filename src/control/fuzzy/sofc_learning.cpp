@@ -12,7 +12,9 @@ SofcLearning::SofcLearning(std::vector<SofcGains> gains, double forward_gain, do
       forward_gain_(forward_gain),
       consequent_limit_(consequent_limit),
       delay_(reward_delay),
-      signal_(signal) {}
+      signal_(signal) {
+  for (const SofcGains& g : gains_) rates_.push_back(g.gamma / forward_gain_);  // eq. 2: gamma / M
+}
 
 void SofcLearning::learn(std::size_t joint, const FuzzyStep& step, std::size_t sample, std::span<RuleFiring> history,
                          RuleTable& table) const noexcept {
@@ -40,7 +42,7 @@ void SofcLearning::modify_rules(std::size_t joint, const RuleFiring& f, double E
                                 RuleTable& t) const noexcept {
   const SofcGains& g = gains_[joint];
   const double signal = (1.0 - g.varsigma) * E + g.varsigma * EC;  // eq. 2: (1 - varsigma) e + varsigma ec
-  const double rate = g.gamma / forward_gain_;                     // eq. 2: gamma / M
+  const double rate = rates_[joint];                               // eq. 2: gamma / M
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) {
       const double s = f.strength(a, b);  // eq. 2: w_e^l w_ec^l of rule l

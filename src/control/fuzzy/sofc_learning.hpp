@@ -45,6 +45,7 @@ class SofcLearning {
   void modify_rules(std::size_t joint, const RuleFiring& credited, double E, double EC, RuleTable& t) const noexcept;
 
   std::vector<SofcGains> gains_;
+  std::vector<double> rates_;  // gamma / M per joint (eq. 2), formed once
   double forward_gain_, consequent_limit_;
   std::size_t delay_;
   SofcSignal signal_;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/networks/rbf_kernels.hpp"
+
 namespace armbench::control {
 
 RbfNetwork::RbfNetwork(std::size_t inputs, std::size_t outputs, const RbfnParams& params, NetworkState& learned)
@@ -48,21 +50,9 @@ void RbfNetwork::forward(const double* p, double* h, double* d2, double* O, doub
   const double* w = p;
   const double* z = p + s_ * n_;
   const double* sigma = z + s_ * m_;
-  const double* x = x_.data();
-  for (std::size_t j = 0; j < n_; ++j) O[j] = 0.0;
-  for (std::size_t i = 0; i < s_; ++i) {
-    double dist2 = 0.0;
-    const double* zi = z + i * m_;
-    for (std::size_t k = 0; k < m_; ++k) {
-      const double d = x[k] - zi[k];
-      dist2 += d * d;
-    }
-    const double hi = std::exp(-0.5 * dist2 / (sigma[i] * sigma[i]));  // Gaussian R(|X - Z_i|), eq. 3
-    d2[i] = dist2;
-    h[i] = hi;
-    const double* wi = w + i * n_;
-    for (std::size_t j = 0; j < n_; ++j) O[j] += wi[j] * hi;  // O_j = sum_i w_ij h_i, eq. 3
-  }
+  rbf_kernels::with_outputs(n_, [&](auto N) {  // h, |X - Z|^2, O = sum w h (eq. 3)
+    rbf_kernels::gaussian_layer<N>(s_, m_, x_.data(), w, z, sigma, h, d2, O);
+  });
   output_layer(O, u_out);
 }
 
@@ -201,24 +191,13 @@ bool RbfNetwork::propose_weights(const double* sy) noexcept {
   // Only the weights move (eq. 7 + eq. 11); centres and widths stay theta's, so the candidate's
   // Gaussians are h of the last evaluate() and its O_j = sum_i w'_ij h_i is summed here, as each
   // w'_ij is formed, in forward()'s order (evaluate_candidate() then only applies the output layer).
-  const double* __restrict w = learned_.theta.data();
-  double* __restrict cw = candidate_.data();
-  double O[kMaxNetworkOutputs] = {};
-  for (std::size_t i = 0; i < s_; ++i) {
-    const double hi = h_[static_cast<Eigen::Index>(i)];
-    for (std::size_t j = 0; j < n_; ++j) {  // independent in j: vectorisable, same rounding
-      const double v = w[i * n_ + j] + sy[j] * hi;
-      cw[i * n_ + j] = v;
-      O[j] += v * hi;  // eq. 3 at the candidate
-    }
-  }
+  bool finite = false;
+  rbf_kernels::with_outputs(n_, [&](auto N) {
+    finite = rbf_kernels::candidate_weights<N>(s_, learned_.theta.data(), h_.data(), sy, candidate_.data(),
+                                               O_c_.data());
+  });
   // A non-finite weight makes its O_j non-finite (0 <= h_i <= 1: inf h = inf, inf 0 = NaN, and
   // inf or NaN stays so in the sum), so the weights are scanned only when some O_j is not finite.
-  bool finite = true;
-  for (std::size_t j = 0; j < n_; ++j) {
-    finite = finite && std::isfinite(O[j]);
-    O_c_[static_cast<Eigen::Index>(j)] = O[j];
-  }
   return finite || candidate_.head(static_cast<Eigen::Index>(s_ * n_)).allFinite();
 }
 
