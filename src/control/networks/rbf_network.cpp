@@ -86,22 +86,14 @@ void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
   }
   const double* w = learned_.theta.data();
   const double* sigma = w + s_ * n_ + s_ * m_;
-  // Accumulated in a plain array (the lower triangle, row-major): the sum runs over every neuron
-  // for n (n + 1) / 2 entries, and Eigen's dynamic-size element access costs more than the FMA.
-  double lower[kMaxNetworkOutputs * kMaxNetworkOutputs] = {};
+  // The sums over every neuron for the n (n + 1) / 2 entries, in registers (rbf_kernels.hpp).
+  double lower[kMaxNetworkOutputs * kMaxNetworkOutputs];
   double hh = 0.0;
-  for (std::size_t i = 0; i < s_; ++i) {
-    const double hi = h_[static_cast<Eigen::Index>(i)];
-    const double d2 = d2_[static_cast<Eigen::Index>(i)];
-    const double s2 = sigma[i] * sigma[i];
-    hh += hi * hi;
-    const double ci = hi * hi * d2 / (s2 * s2) * (1.0 + d2 / s2);  // |d h_i / d(Z_i, sigma_i)|^2
-    const double* wi = w + i * n_;
-    for (std::size_t j = 0; j < n_; ++j)
-      for (std::size_t k = 0; k <= j; ++k) lower[j * kMaxNetworkOutputs + k] += wi[j] * wi[k] * ci;
-  }
+  rbf_kernels::with_outputs(n_, [&](auto N) {
+    rbf_kernels::gram_sums<N>(s_, w, sigma, h_.data(), d2_.data(), hh, lower);
+  });
   for (Eigen::Index j = 0; j < n; ++j) {
-    double* row = lower + j * kMaxNetworkOutputs;
+    double* row = lower + j * n;
     row[j] += hh;
     for (Eigen::Index k = 0; k <= j; ++k) {
       A(j, k) = row[k] * (gain * gain * slope_[j] * slope_[k]);
@@ -155,36 +147,11 @@ bool RbfNetwork::propose(double gain, const SmallVector& y) noexcept {
   double sy[kMaxNetworkOutputs];
   for (std::size_t j = 0; j < n_; ++j) sy[j] = gain * slope_[static_cast<Eigen::Index>(j)] * y[j];
   if (params_.train == RbfnTrain::Weights) return propose_weights(sy);  // reading R8 "weights"
-  const double* w = learned_.theta.data();
-  const double* z = w + s_ * n_;
-  const double* sigma = z + s_ * m_;
-  double* cw = candidate_.data();
-  double* cz = cw + s_ * n_;
-  double* csigma = cz + s_ * m_;
-  const double* x = x_.data();
-  bool finite = true;
-  for (std::size_t i = 0; i < s_; ++i) {
-    const double hi = h_[static_cast<Eigen::Index>(i)];
-    const double* wi = w + i * n_;
-    double gi = 0.0;
-    for (std::size_t j = 0; j < n_; ++j) {
-      const double v = wi[j] + sy[j] * hi;  // eq. 7 + eq. 11
-      finite &= std::isfinite(v);
-      cw[i * n_ + j] = v;
-      gi += wi[j] * sy[j];
-    }
-    const double* zi = z + i * m_;
-    const double a = gi * hi / (sigma[i] * sigma[i]);
-    for (std::size_t k = 0; k < m_; ++k) {
-      const double v = zi[k] + a * (x[k] - zi[k]);  // eq. 8 + eq. 12
-      finite &= std::isfinite(v);
-      cz[i * m_ + k] = v;
-    }
-    const double v = std::max(sigma[i] + a * d2_[static_cast<Eigen::Index>(i)] / sigma[i], params_.min_width);
-    finite &= std::isfinite(v);  // eq. 9 + eq. 13, widths kept >= min_width
-    csigma[i] = v;
-  }
-  return finite;
+  rbf_kernels::with_outputs(n_, [&](auto N) {
+    rbf_kernels::candidate_all<N>(s_, m_, x_.data(), learned_.theta.data(), h_.data(), d2_.data(), sy,
+                                  params_.min_width, candidate_.data());
+  });
+  return candidate_.allFinite();
 }
 
 bool RbfNetwork::propose_weights(const double* sy) noexcept {
