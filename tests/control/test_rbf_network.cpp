@@ -26,6 +26,12 @@ RbfnParams spread_params() {
   return p;
 }
 
+RbfnParams weights_only_params() {
+  RbfnParams p = spread_params();
+  p.train = RbfnTrain::Weights;  // reading R8, as in the case files
+  return p;
+}
+
 std::vector<double> random_input(std::mt19937_64& rng, std::size_t m) {
   std::uniform_real_distribution<double> d(-0.5, 1.5);
   std::vector<double> x(m);
@@ -83,10 +89,8 @@ TEST(RbfNetwork, StructuredGramAndStepEqualTheTextbookStepOnTheDenseJacobian) {
 
 TEST(RbfNetwork, WeightsOnlyGramIsThatOfTheWeightColumns) {
   // rbfn.train weights: G keeps only the weight columns, so G G^T is diagonal (exact zeros off it).
-  RbfnParams p = spread_params();
-  p.train = RbfnTrain::Weights;
   NetworkState learned;
-  RbfNetwork net(10, 5, p, learned);
+  RbfNetwork net(10, 5, weights_only_params(), learned);
   std::mt19937_64 rng(13);
   const auto x = random_input(rng, 10);
   const Eigen::MatrixXd Gw = net.output_jacobian(x).leftCols(40 * 5);  // also evaluates at x
@@ -102,10 +106,8 @@ TEST(RbfNetwork, WeightsOnlyGramIsThatOfTheWeightColumns) {
 TEST(RbfNetwork, WeightsOnlyCandidateOutputIsTheForwardPassAtTheCandidate) {
   // propose() sums the candidate's O as it forms the weights; that must be, bit for bit, the
   // forward pass at the accepted parameters (the same sums in the same order).
-  RbfnParams p = spread_params();
-  p.train = RbfnTrain::Weights;
   NetworkState learned;
-  RbfNetwork net(10, 5, p, learned);
+  RbfNetwork net(10, 5, weights_only_params(), learned);
   std::mt19937_64 rng(17);
   std::normal_distribution<double> g(0.0, 0.3);
   for (int trial = 0; trial < 50; ++trial) {
