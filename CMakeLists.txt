@@ -17,6 +17,7 @@ option(ARMBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMBENCH_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(ARMBENCH_BUILD_RENDER "Build the OSMesa renderer (OFF for a build without OSMesa, e.g. on the controller PC)" ON)
 option(ARMBENCH_BUILD_HW "Build the hardware target armbench-rt" ON)
+option(ARMBENCH_BUILD_PYTHON "Build the Python module armbench (pybind11, python/)" ON)
 set(ARMBENCH_PCI8136_LIB "" CACHE FILEPATH "Vendor PCI-8136 library; empty links the virtual PCI-8136")
 
 add_library(armbench_warnings INTERFACE)
@@ -43,6 +44,13 @@ foreach(layer common control kinematics trajectory model plant experiment identi
   add_subdirectory(src/${layer})
 endforeach()
 
+# The installed C++ package (cmake/armbench_package.cmake): libraries, public headers, CMake
+# config and pkg-config files, all in the `development` install component.
+include(cmake/armbench_package.cmake)
+
+if(ARMBENCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ARMBENCH_BUILD_HW)
   add_subdirectory(hw)
 endif()

@@ -12,7 +12,7 @@
 #include "experiment/case_runner.hpp"
 #include "experiment/cli_support.hpp"
 #include "experiment/learned_state.hpp"
-#include "experiment/output_policy.hpp"
+#include "experiment/run_target.hpp"
 #include "experiment/thresholds.hpp"
 #include "model/robot_model.hpp"
 
@@ -31,11 +31,8 @@ struct RunArgs {
 /// Every input and the --out policy, before the first simulation step (output_policy.hpp).
 void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
                       const std::optional<experiment::Thresholds>& thresholds) {
-  const experiment::CaseConfig cfg = experiment::load_case(args.case_file);
-  std::vector<std::filesystem::path> inputs =
-      experiment::case_input_paths(cfg, experiment::initial_state_dir(cfg, o.out, o.initial_state_dir, false));
-  inputs.emplace_back(args.check_thresholds);
-  experiment::check_output_target(o.out, experiment::OutputKind::run, args.force, inputs);
+  const experiment::CaseConfig cfg =
+      experiment::check_run_target(args.case_file, o, args.force, {args.check_thresholds});
   if (thresholds) {
     std::vector<std::string> names = o.controllers;
     if (names.empty())

@@ -1,7 +1,7 @@
 # armbench_common: the robot's joint layout, the one place where SI and controller units meet,
 # and the error type every loader throws. Header-only, no dependencies.
 add_library(armbench_common INTERFACE)
-target_include_directories(armbench_common INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(armbench_common INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 
 # armbench_params: the parameter schema (declarations, bounds, get/set by dotted key). Standard
 # library only: the control core links it.

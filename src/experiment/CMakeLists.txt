@@ -52,7 +52,8 @@ add_library(armbench_experiment STATIC
   case_runner.cpp
   reproduction.cpp
   readings_health.cpp
-  readings_runner.cpp)
+  readings_runner.cpp
+  run_target.cpp)
 pkg_check_modules(ARMBENCH_EXP_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(armbench_experiment
   PUBLIC armbench_case armbench_plant Threads::Threads

@@ -9,7 +9,7 @@ target_link_libraries(armbench_model
 # The model files are data the program needs at run time: install them and tell the program where.
 set(ARMBENCH_MODELS_INSTALL_DIR ${CMAKE_INSTALL_FULL_DATADIR}/armbench/models)
 target_compile_definitions(armbench_model PUBLIC ARMBENCH_MODELS_INSTALL_DIR="${ARMBENCH_MODELS_INSTALL_DIR}"
-  # The source tree's copy, for tests and benchmarks run from the build tree.
-  ARMBENCH_MODELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models")
+  # The source tree's copy, for tests and benchmarks run from the build tree (not for an installed consumer).
+  $<BUILD_INTERFACE:ARMBENCH_MODELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models">)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armbench/models
         FILES_MATCHING PATTERN "*.urdf" PATTERN "*.yaml" PATTERN "*.md")

@@ -6,6 +6,6 @@ add_library(armbench_trajectory STATIC
   cartesian_polyline.cpp
   joint_reference_table.cpp
   tool_point_joint_path.cpp)
-target_include_directories(armbench_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(armbench_trajectory PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(armbench_trajectory PUBLIC armbench_kinematics armbench_common Eigen3::Eigen
                       PRIVATE armbench_warnings)
