@@ -40,7 +40,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment identify render app)
+foreach(layer common control kinematics trajectory model plant experiment export identify render app)
   add_subdirectory(src/${layer})
 endforeach()
 

@@ -22,9 +22,10 @@ pybind11_add_module(armbench_python MODULE NO_EXTRAS  # no LTO: the libraries it
   src/plant_binding.cpp
   src/controller_binding.cpp
   src/case_binding.cpp
-  src/run_binding.cpp)
+  src/run_binding.cpp
+  src/export_binding.cpp)
 target_include_directories(armbench_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(armbench_python PRIVATE armbench_experiment armbench_warnings)
+target_link_libraries(armbench_python PRIVATE armbench_experiment armbench_export armbench_warnings)
 target_compile_definitions(armbench_python PRIVATE ARMBENCH_VERSION="${PROJECT_VERSION}")
 set_target_properties(armbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${ARMBENCH_PYTHON_BUILD_DIR})
 

@@ -10,12 +10,13 @@ boundary (J1 slide in mm, J2..J6 in degrees, volts, amperes):
     Case(yaml)                    a case file, its reference and its controllers' parameters
     run(case_yaml, out, ...)      `armbench run` -> RunResult with pandas DataFrames
     Env(case_yaml, ...)           gymnasium-style environment over a case file
+    export(run_dir, case, out)    results.mat and the fuzzy laws as .fis / .fll (`armbench export`)
 
 Errors raise ConfigError, ParameterError, UsageError, OutputRefused or Unreachable with the
 messages of the armbench CLI. Long calls (Plant.step, run) release the GIL.
 """
 from ._core import (Case, ConfigError, Controller, Model, OutputRefused, ParameterError, Plant, PlantState,
-                    Unreachable, UsageError, controller_kinds, __version__)
+                    Unreachable, UsageError, controller_kinds, export, __version__)
 from ._paths import default_model_files, models_dir
 from . import spaces
 from .env import Env
@@ -23,5 +24,5 @@ from .results import RunResult, run
 
 
 __all__ = ["Case", "ConfigError", "Controller", "Env", "Model", "OutputRefused", "ParameterError", "Plant",
-           "PlantState", "RunResult", "Unreachable", "UsageError", "controller_kinds", "default_model_files",
+           "PlantState", "RunResult", "Unreachable", "UsageError", "controller_kinds", "default_model_files", "export",
            "models_dir", "run", "spaces", "__version__"]

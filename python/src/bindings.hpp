@@ -27,5 +27,6 @@ void bind_plant(pybind11::module_& m);
 void bind_controller(pybind11::module_& m);
 void bind_case(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
+void bind_export(pybind11::module_& m);
 
 }  // namespace armbench::python

@@ -4,6 +4,7 @@
 // form reads back to the same values, so a controller made from the dict is the runner's).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
 #include "control/controller_schema.hpp"
@@ -34,7 +35,7 @@ py::dict as_text_dict(const params::Schema<Config>& schema, const Config& c) {
   return d;
 }
 
-CaseData load(const std::string& yaml, const std::optional<std::string>& actuators) {
+CaseData load(const std::filesystem::path& yaml, const std::optional<std::filesystem::path>& actuators) {
   CaseData c;
   c.cfg = experiment::load_case(yaml);
   if (actuators) c.cfg.actuators = *actuators;
@@ -78,58 +79,74 @@ py::dict plant_options(const CaseData& c) {
   return d;
 }
 
-}  // namespace
+using CaseClass = py::class_<CaseData>;
 
-void bind_case(py::module_& m) {
-  py::class_<CaseData>(m, "Case", R"doc(
-A case file read and checked as `armbench run` reads it: Case(yaml, actuators=None).
-
-A bad file raises ConfigError naming the file, line, field and value; an unreachable or
-out-of-limit reference raises ConfigError at the trajectory field. `actuators` replaces the case's
-model.actuators (as `armbench run --actuators`).)doc")
-      .def(py::init(&load), py::arg("yaml"), py::arg("actuators") = py::none())
-      .def_property_readonly("name", [](const CaseData& c) { return c.cfg.name; }, "The case name (metrics.csv).")
-      .def_property_readonly("description", [](const CaseData& c) { return c.cfg.description; })
-      .def_property_readonly("file", [](const CaseData& c) { return c.cfg.file.string(); }, "The YAML read.")
-      .def_property_readonly("model", [](const CaseData& c) { return std::const_pointer_cast<ModelData>(c.model); },
-                             "The case's Model (URDF + actuators).")
-      .def_property_readonly("control_rate_hz", [](const CaseData& c) { return c.cfg.control_rate_hz; })
-      .def_property_readonly("sample_period", [](const CaseData& c) { return c.cfg.sample_period(); },
+/// The sampled reference and the plant the runner builds for it.
+void def_reference(CaseClass& c) {
+  c.def_property_readonly("control_rate_hz", [](const CaseData& d) { return d.cfg.control_rate_hz; })
+      .def_property_readonly("sample_period", [](const CaseData& d) { return d.cfg.sample_period(); },
                              "1 / control_rate_hz, s.")
-      .def_property_readonly("physics_steps_per_sample",
-                             [](const CaseData& c) { return std::llround(c.cfg.sample_period() / c.cfg.plant.physics_dt); },
-                             "Physics steps in one control sample (as the runner advances the plant).")
-      .def_property_readonly("seed", [](const CaseData& c) { return c.cfg.seed; })
-      .def_property_readonly("controllers",
-                             [](const CaseData& c) {
-                               std::vector<std::string> names;
-                               for (const auto& r : c.cfg.controllers) names.push_back(r.name);
-                               return names;
-                             },
-                             "The case's controllers, in its order.")
-      .def_property_readonly("initial_state_from", [](const CaseData& c) { return c.cfg.initial_state_from; },
-                             "Run directory whose learned_<controller>.txt the case starts from ('' for none).")
-      .def_property_readonly("t", [](const CaseData& c) { return c.reference.t; }, "Sample times, s.")
+      .def_property_readonly(
+          "physics_steps_per_sample",
+          [](const CaseData& d) { return std::llround(d.cfg.sample_period() / d.cfg.plant.physics_dt); },
+          "Physics steps in one control sample (as the runner advances the plant).")
+      .def_property_readonly("seed", [](const CaseData& d) { return d.cfg.seed; })
+      .def_property_readonly("t", [](const CaseData& d) { return d.reference.t; }, "Sample times, s.")
       .def_property_readonly("reference", &joints, "Joint references, one row per sample (K x 6, mm / deg).")
       .def_property_readonly("tool_reference", &tool,
                              "Planned tool-point path (K x 3, mm) of a workspace case, None for joint_sine.")
       .def_property_readonly("plant_options", &plant_options,
                              "The plant options the runner uses ({key: text}; Plant(case.model, "
-                             "case.plant_options)).")
-      .def("controller_kind",
-           [](const CaseData& c, const std::string& name) {
-             return std::string(control::to_string(find(c, name).config.kind));
-           },
-           py::arg("name"))
-      .def("controller_parameters",
-           [](const CaseData& c, const std::string& name) {
-             return as_text_dict(control::controller_schema(), find(c, name).config);
-           },
-           py::arg("name"),
-           "Every parameter of the named controller as the case sets it ({key: text}; "
-           "Controller(kind, case.controller_parameters(name), case.sample_period)).")
-      .def("cycles", [](const CaseData& c, const std::string& name) { return find(c, name).cycles; },
-           py::arg("name"), "The reported cycle count of the named controller.");
+                             "case.plant_options)).");
+}
+
+/// The case's controllers: names, kinds, parameters, cycles.
+void def_controllers(CaseClass& c) {
+  c.def_property_readonly(
+       "controllers",
+       [](const CaseData& d) {
+         std::vector<std::string> names;
+         for (const auto& r : d.cfg.controllers) names.push_back(r.name);
+         return names;
+       },
+       "The case's controllers, in its order.")
+      .def_property_readonly("initial_state_from", [](const CaseData& d) { return d.cfg.initial_state_from; },
+                             "Run directory whose learned_<controller>.txt the case starts from ('' for none).")
+      .def(
+          "controller_kind",
+          [](const CaseData& d, const std::string& name) {
+            return std::string(control::to_string(find(d, name).config.kind));
+          },
+          py::arg("name"), "The kind of the named controller (its preset: flc, sofc, ...).")
+      .def(
+          "controller_parameters",
+          [](const CaseData& d, const std::string& name) {
+            return as_text_dict(control::controller_schema(), find(d, name).config);
+          },
+          py::arg("name"),
+          "Every parameter of the named controller as the case sets it ({key: text}; "
+          "Controller(kind, case.controller_parameters(name), case.sample_period)).")
+      .def("cycles", [](const CaseData& d, const std::string& name) { return find(d, name).cycles; }, py::arg("name"),
+           "The reported cycle count of the named controller.");
+}
+
+}  // namespace
+
+void bind_case(py::module_& m) {
+  CaseClass c(m, "Case", R"doc(
+A case file read and checked as `armbench run` reads it: Case(yaml, actuators=None).
+
+A bad file raises ConfigError naming the file, line, field and value; an unreachable or
+out-of-limit reference raises ConfigError at the trajectory field. `actuators` replaces the case's
+model.actuators (as `armbench run --actuators`).)doc");
+  c.def(py::init(&load), py::arg("yaml"), py::arg("actuators") = py::none())
+      .def_property_readonly("name", [](const CaseData& d) { return d.cfg.name; }, "The case name (metrics.csv).")
+      .def_property_readonly("description", [](const CaseData& d) { return d.cfg.description; })
+      .def_property_readonly("file", [](const CaseData& d) { return d.cfg.file.string(); }, "The YAML read.")
+      .def_property_readonly("model", [](const CaseData& d) { return std::const_pointer_cast<ModelData>(d.model); },
+                             "The case's Model (URDF + actuators).");
+  def_reference(c);
+  def_controllers(c);
 }
 
 }  // namespace armbench::python

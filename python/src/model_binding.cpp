@@ -2,6 +2,7 @@
 // inverse kinematics of src/kinematics, in controller units (mm, deg) like `armbench fk` / `ik`.
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <array>
 
@@ -69,15 +70,15 @@ The robot: a URDF and its drive-train data (actuator YAML), read and validated o
 Model(urdf=None, actuators=None) raises ConfigError naming the file, line, field and value of a bad
 file; a file left out is the committed RV-M1 model's (armbench.default_model_files()).
 Joint values are in controller units: J1 (slide) in mm, J2..J6 in degrees.)doc")
-      .def(py::init([](std::optional<std::string> urdf, std::optional<std::string> actuators) {
+      .def(py::init([](std::optional<std::filesystem::path> urdf, std::optional<std::filesystem::path> actuators) {
              if (!urdf || !actuators) {  // the committed model, found as armbench._paths finds it
                const auto files = py::module_::import("armbench._paths")
                                       .attr("default_model_files")()
-                                      .cast<std::pair<std::string, std::string>>();
+                                      .cast<std::pair<std::filesystem::path, std::filesystem::path>>();
                if (!urdf) urdf = files.first;
                if (!actuators) actuators = files.second;
              }
-             return std::const_pointer_cast<ModelData>(load(*urdf, *actuators));
+             return std::const_pointer_cast<ModelData>(load(urdf->string(), actuators->string()));
            }),
            py::arg("urdf") = py::none(), py::arg("actuators") = py::none())
       .def_property_readonly("name", [](const ModelData& d) { return d.robot.name; }, "The URDF robot name.")

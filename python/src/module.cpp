@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
   armbench::python::bind_controller(m);
   armbench::python::bind_case(m);
   armbench::python::bind_run(m);
+  armbench::python::bind_export(m);
   // Where the committed model files are: the installed copy and, in a build tree, the source's
   // (armbench._paths picks the first that exists).
   m.attr("_models_install_dir") = ARMBENCH_MODELS_INSTALL_DIR;

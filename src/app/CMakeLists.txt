@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 add_executable(armbench
   main.cpp
   case_pictures.cpp
+  cmd_export.cpp
   cmd_fk.cpp
   cmd_identify.cpp
   cmd_ik.cpp
@@ -16,7 +17,7 @@ add_executable(armbench
 target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench PRIVATE
   CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
-  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify armbench_warnings)
+  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_export armbench_identify armbench_warnings)
 if(ARMBENCH_BUILD_RENDER)
   target_sources(armbench PRIVATE cmd_render.cpp)
   target_link_libraries(armbench PRIVATE armbench_render)

@@ -30,6 +30,7 @@ struct CommandEntry {
 };
 
 // One per cmd_<name>.cpp.
+std::function<int()> add_export_command(CLI::App& root);
 std::function<int()> add_fk_command(CLI::App& root);
 std::function<int()> add_identify_command(CLI::App& root);
 std::function<int()> add_ik_command(CLI::App& root);

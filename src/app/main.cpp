@@ -18,6 +18,7 @@ namespace armbench::app {
 
 std::vector<CommandEntry> all_commands() {
   return {
+      {"export", add_export_command},
       {"fk", add_fk_command},
       {"identify", add_identify_command},
       {"ik", add_ik_command},

@@ -79,6 +79,7 @@ const char* output_kind_name(OutputKind kind) {
     case OutputKind::run: return "run";
     case OutputKind::reproduce: return "reproduce";
     case OutputKind::render: return "render";
+    case OutputKind::exported: return "export";
   }
   return "unknown";
 }
@@ -88,7 +89,7 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
   if (j) {
     const auto it = j->find("armbench_output");
     if (it != j->end() && it->is_string()) {
-      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render})
+      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::exported})
         if (*it == output_kind_name(k)) return k;
       return std::nullopt;
     }

@@ -1,4 +1,4 @@
-# The house limits as tests (label lint): every function in src/ and hw/src at most 60 lines and of
+# The house limits as tests (label lint): every function in src/, hw/src and python/src at most 60 lines and of
 # cyclomatic complexity at most 15, every file in src/ at most 350 lines (scripts/function_metrics.py,
 # libclang on this build's compile_commands.json); and the checker itself reports a fixture's
 # function of complexity 16 and one of 61 lines, and not one of complexity 15.
@@ -6,6 +6,7 @@
 set(_metrics /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function_metrics.py)
 add_test(NAME lint.function_metrics
          COMMAND ${_metrics} -p ${PROJECT_BINARY_DIR} --jobs 2 ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/hw/src
+                 ${PROJECT_SOURCE_DIR}/python/src
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME lint.function_metrics_catches
          COMMAND sh -c "\"$@\" --source '${CMAKE_CURRENT_SOURCE_DIR}/over_the_limits.cpp'; test $? -eq 1" sh ${_metrics})

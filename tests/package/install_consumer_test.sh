@@ -23,13 +23,12 @@ fi
 if grep -rlF --include="*.cmake" --include="*.pc" --include="*.hpp" -e "$source" -e "$build" "$prefix"; then
   echo "FAIL: the installed files above name the source or build tree"; exit 1
 fi
-headers=$(cd "$inc" && find . -name '*.hpp' | sed 's|^\./||' | sort)
-count=0
-for h in $headers; do
-  echo "#include <$h>" | c++ -std=c++20 -fsyntax-only -I"$inc" $(pkg-config --cflags eigen3) -x c++ - \
-    || { echo "FAIL: $h does not compile on its own from the installed tree"; exit 1; }
-  count=$((count + 1))
-done
+# Each header alone, two compilers at a time (the machine's 2 cores).
+export INC=$inc EIGEN_FLAGS=$(pkg-config --cflags eigen3)
+count=$(cd "$inc" && find . -name '*.hpp' | wc -l)
+(cd "$inc" && find . -name '*.hpp' | sed 's|^\./||' | sort) | xargs -P 2 -I{} sh -c \
+  'echo "#include <{}>" | c++ -std=c++20 -fsyntax-only -I"$INC" $EIGEN_FLAGS -x c++ - ||
+   { echo "FAIL: {} does not compile on its own from the installed tree"; exit 255; }'
 echo "headers: $count public headers compile on their own"
 
 cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \

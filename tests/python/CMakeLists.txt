@@ -14,7 +14,7 @@ add_test(NAME python.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_prefix.
 set_tests_properties(python.install PROPERTIES FIXTURES_SETUP armbench_python_installed LABELS "python"
                      TIMEOUT 300 PASS_REGULAR_EXPRESSION "installed: ")
 
-foreach(t controller model_plant run env examples)
+foreach(t controller model_plant run env examples export)
   add_test(NAME python.${t}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -39,7 +39,7 @@ def cpp_trace(trace_exe, case_yaml, name, samples):
 
 @pytest.mark.parametrize("name", ["sfrbfnc", "sofc", "pid", "hfnc"])
 def test_closed_loop_commands_bit_identical_to_cpp(source_dir, trace_exe, name):
-    case = source_dir / "experiments" / "case1.yaml"
+    case = source_dir / "experiments" / "case2.yaml"  # 1001 samples
     py, cpp = python_trace(case, name, SAMPLES), cpp_trace(trace_exe, case, name, SAMPLES)
     assert len(py) == len(cpp) == SAMPLES
     first_difference = next((i for i, (a, b) in enumerate(zip(py, cpp)) if a != b), None)

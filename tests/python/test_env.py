@@ -42,9 +42,8 @@ def test_zero_action_with_the_case_controller_is_the_runner(case2, source_dir, t
     r = armbench.run(case2, tmp_path / "run", controllers=["pid"], initial_state=source_dir / "results" / "case1",
                      actuators=source_dir / "models" / "rvm1_slide.identified.actuators.yaml")
     ts = r.timeseries[("pid", 1)]
-    meas_cols = [c for c in ts.columns if c.endswith("_meas_mm") or c.endswith("_meas_deg")]
-    cmd_cols = [c for c in ts.columns if c.endswith("_u_V")]
-    assert len(meas_cols) == 6 and len(cmd_cols) == 6
+    meas_cols = [f"J{j}_meas_{'mm' if j == 1 else 'deg'}" for j in range(1, 7)]
+    cmd_cols = [f"J{j}_u_V" for j in range(1, 7)]
     # the CSV holds 6 decimals: equal to them
     assert np.allclose(np.array(measured), ts[meas_cols].to_numpy(), atol=5e-7, rtol=0)
     assert np.allclose(np.array(commands), ts[cmd_cols].to_numpy()[:-1], atol=5e-7, rtol=0)

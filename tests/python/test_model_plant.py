@@ -20,13 +20,14 @@ def test_ik_inverts_fk_and_matches_the_cli(armbench_exe):
     m = armbench.Model()
     q = m.ik([300, -240, 300])
     assert np.allclose(m.fk(q), [300, -240, 300], atol=1e-9)
-    out = subprocess.run([str(armbench_exe), "ik", "300", "-240", "300"], check=True, capture_output=True,
-                         text=True).stdout
+    out = subprocess.run([str(armbench_exe), "ik", "300", "-240", "300", "--urdf", m.urdf], check=True,
+                         capture_output=True, text=True).stdout
     assert np.allclose(q, [float(x) for x in out.splitlines()[0].split()], atol=1e-6)
 
 
 def test_unreachable_has_the_cli_message(armbench_exe):
-    cli = subprocess.run([str(armbench_exe), "ik", "5000", "0", "0"], capture_output=True, text=True)
+    urdf = armbench.Model().urdf
+    cli = subprocess.run([str(armbench_exe), "ik", "5000", "0", "0", "--urdf", urdf], capture_output=True, text=True)
     assert cli.returncode == 1
     with pytest.raises(armbench.Unreachable) as e:
         armbench.Model().ik([5000, 0, 0])
@@ -58,8 +59,9 @@ def test_plant_step_returns_state_in_controller_units():
     s = plant.step([0, 0, 3.0, 0, 0, 0], 180)  # then the link moves
     assert s.time == pytest.approx(0.1) and s.q[2] > 30.0 and s.qd[2] > 0.0
     # the encoder counts are the measured positions times counts per unit
+    # (the encoder is on the motor shaft: measured differs from the link's q by the backlash and the
+    # transmission's deflection)
     assert np.allclose(s.counts / plant.counts_per_unit, s.measured, atol=1e-9)
-    assert abs(s.measured[2] - s.q[2]) <= 1.0 / plant.counts_per_unit[2]
 
 
 def test_plant_is_deterministic_and_independent_per_instance():

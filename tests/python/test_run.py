@@ -42,7 +42,7 @@ def test_case2_metrics_identical_to_the_cli(armbench_exe, case2_inputs, tmp_path
 def test_without_out_nothing_is_left(case2_inputs):
     i = case2_inputs
     r = armbench.run(i["case"], controllers=["pid"], initial_state=i["initial_state"], actuators=i["actuators"])
-    assert r.dir is None and len(r.metrics) == 6 and r.timeseries[("pid", 1)].shape[0] > 0
+    assert r.dir is None and len(r.metrics) == 9 and r.timeseries[("pid", 1)].shape[0] > 0  # J1..J6, X, Y, Z
 
 
 def test_out_policy_refuses_a_directory_of_the_user(case2_inputs, tmp_path):
