@@ -4,8 +4,10 @@
 Both sides run in this process, side by side, on the same plant:
   per_call   N calls of plant.step(u, 10) from Python (the binding: NumPy in, PlantState out)
   cpp        one call of plant.step(u, 10 * N): the C++ loop of RobotPlant::step, no Python between steps
-The ratio per_call / cpp-per-10-steps and the overhead per call (their difference) are printed,
-the median of `--repetitions` rounds. A report, not a test: no bound is checked here.
+interleaved in blocks of 50 calls, CPU time (time.process_time, so that other processes on the
+machine count less). The ratio per_call / cpp-per-10-steps and the overhead per call (their
+difference) are printed, the median of `--repetitions` rounds. A report, not a test: no bound is
+checked here.
 
 Usage: bench_python_step.py [--calls N] [--repetitions R]   (PYTHONPATH=<build>/python)
 """
@@ -18,18 +20,24 @@ import numpy as np
 import armbench
 
 
-def measure(plant, calls, steps=10):
+def measure(plant, calls, steps=10, block=50):
+    """CPU seconds per call of both sides, interleaved in blocks of `block` calls (each side from
+    the same reset state), so that load on the machine hits both alike."""
     u = np.array([0.5, -0.5, 1.0, 0.3, 0.0, 0.0])
-    plant.reset([0, 0, 30, -60, 0, 0])
-    t0 = time.perf_counter()
-    for _ in range(calls):
-        plant.step(u, steps)
-    per_call = (time.perf_counter() - t0) / calls
-    plant.reset([0, 0, 30, -60, 0, 0])
-    t0 = time.perf_counter()
-    plant.step(u, steps * calls)
-    cpp = (time.perf_counter() - t0) / calls
-    return per_call, cpp
+    q0 = [0, 0, 30, -60, 0, 0]
+    py = cpp = 0.0
+    for _ in range(max(1, calls // block)):
+        plant.reset(q0)
+        t0 = time.process_time()
+        for _ in range(block):
+            plant.step(u, steps)
+        py += time.process_time() - t0
+        plant.reset(q0)
+        t0 = time.process_time()
+        plant.step(u, steps * block)
+        cpp += time.process_time() - t0
+    n = max(1, calls // block) * block
+    return py / n, cpp / n
 
 
 def main():
