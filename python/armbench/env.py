@@ -9,7 +9,8 @@ One step is one control sample of the case, exactly as the case runner runs it (
 simulation_runner.cpp): the plant holds the command for the case's physics steps per sample. With
 controller=NAME the case's controller of that name (its parameters, optionally its learned state)
 computes u(k) from the same reference and measurement, and the action is added to it; a zero action
-then reproduces `armbench run`'s trajectory.
+then reproduces `armbench run`'s trajectory. overrides ({KEY: value}, as `armbench run --set`) edit
+the case before it is read.
 
 observation  18 float64: measured joints (6, encoder-quantized, mm / deg), reference (6), error
              reference - measured (6)
@@ -28,6 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from .results import override_texts
 
 try:  # gymnasium is optional: the same class, a gymnasium.Env when it is there
     import gymnasium as _gym
@@ -47,8 +49,9 @@ class Env(_EnvBase):
     render_mode = None
 
     def __init__(self, case_yaml, *, controller: str | None = None, initial_state: str | None = None,
-                 actuators: str | None = None, error_scale=1.0):
-        self.case = _core.Case(str(case_yaml), None if actuators is None else str(actuators))
+                 actuators: str | None = None, overrides=None, error_scale=1.0):
+        self.case = _core.Case(str(case_yaml), None if actuators is None else str(actuators),
+                               override_texts(overrides))
         self.plant = _core.Plant(self.case.model, self.case.plant_options)
         self.controller = None
         if controller is not None:

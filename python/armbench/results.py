@@ -52,15 +52,26 @@ def _load(written: dict, keep_dir: bool) -> RunResult:
                      simulated_time_s=written["simulated_time_s"])
 
 
-def _check_overrides(overrides: Optional[Mapping[str, object]]) -> None:
-    # The seam for parameter overrides by key (`armbench run --set KEY=VALUE`): the override library
-    # of the CLI is not in this tree yet; when it is, run_case takes the dict and applies it as the
-    # CLI does. Until then an override is refused rather than ignored.
-    if overrides:
-        raise NotImplementedError(
-            "run(overrides=...): parameter overrides by key need the `--set KEY=VALUE` override library, "
-            "which this build does not have; set the parameters in the case file, or use Case and "
-            "Controller(kind, parameters) to run a loop of your own")
+def override_texts(overrides) -> list[str]:
+    """{"controllers.sofc.gamma": 0.5, "plant.friction": False} (or ["KEY=VALUE", ...]) as the
+    "KEY=VALUE" texts of `armbench run --set`: the values in YAML (true/false, numbers that read back
+    exactly, [a, b] lists, text as it is)."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, Mapping):
+        return [f"{k}={_yaml_value(v)}" for k, v in overrides.items()]
+    return [str(o) for o in overrides]
+
+
+def _yaml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, (list, tuple)) or hasattr(v, "tolist"):
+        items = v.tolist() if hasattr(v, "tolist") else v
+        return "[" + ", ".join(_yaml_value(x) for x in items) + "]"
+    return str(v)
 
 
 def run(case_yaml: str | Path, out: str | Path | None = None, *, controllers: Sequence[str] | None = None,
@@ -75,12 +86,13 @@ def run(case_yaml: str | Path, out: str | Path | None = None, *, controllers: Se
                    the results are loaded (RunResult.dir is then None).
     controllers    a subset of the case's controllers (--controllers), in the case's order by default
     cycles, seed, initial_state, actuators   as --cycles, --seed, --initial-state, --actuators
-    overrides      {parameter key: value}; see _check_overrides
+    overrides      {KEY: value} or ["KEY=VALUE", ...], as `--set KEY=VALUE`: any key of the case file
+                   ("seed", "plant.friction", "parameters.sofc.gamma"), of one controller
+                   ("controllers.sofc.gamma"), or of the actuator file ("plant.actuators.J3.motor.kt")
     jobs           controllers run in parallel (--jobs)
     Errors arrive as ConfigError, UsageError, OutputRefused or RuntimeError with the CLI's messages.
     The GIL is released while the case runs.
     """
-    _check_overrides(overrides)
     temp = None
     if out is None:
         temp = tempfile.mkdtemp(prefix="armbench_run_")
@@ -88,7 +100,8 @@ def run(case_yaml: str | Path, out: str | Path | None = None, *, controllers: Se
     try:
         written = _core.run_case(str(case_yaml), str(out), list(controllers) if controllers is not None else None,
                                  cycles, seed, None if initial_state is None else str(initial_state),
-                                 None if actuators is None else str(actuators), jobs, force, quiet)
+                                 None if actuators is None else str(actuators), override_texts(overrides), jobs,
+                                 force, quiet)
         return _load(written, keep_dir=temp is None)
     finally:
         if temp is not None:

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "control/controller_schema.hpp"
 #include "experiment/case_config.hpp"
+#include "experiment/overrides.hpp"
 #include "experiment/reference.hpp"
 #include "plant/plant_options_schema.hpp"
 
@@ -35,13 +36,14 @@ py::dict as_text_dict(const params::Schema<Config>& schema, const Config& c) {
   return d;
 }
 
-CaseData load(const std::filesystem::path& yaml, const std::optional<std::filesystem::path>& actuators) {
+CaseData load(const std::filesystem::path& yaml, const std::optional<std::filesystem::path>& actuators,
+              const std::vector<std::string>& overrides) {
   CaseData c;
-  c.cfg = experiment::load_case(yaml);
+  c.cfg = experiment::load_case(yaml, experiment::parse_overrides(overrides));
   if (actuators) c.cfg.actuators = *actuators;
   auto m = std::make_shared<ModelData>();
   m->robot = model::load_urdf(c.cfg.urdf.string());
-  m->actuators = model::load_actuators(c.cfg.actuators.string());
+  m->actuators = experiment::load_case_actuators(c.cfg);  // the actuator file with its overrides
   m->actuators_file = c.cfg.actuators.string();
   c.model = m;
   c.reference = experiment::make_reference(c.cfg, experiment::joint_limits_from_model(m->robot));
@@ -134,12 +136,14 @@ void def_controllers(CaseClass& c) {
 
 void bind_case(py::module_& m) {
   CaseClass c(m, "Case", R"doc(
-A case file read and checked as `armbench run` reads it: Case(yaml, actuators=None).
+A case file read and checked as `armbench run` reads it: Case(yaml, actuators=None, overrides=[]).
 
 A bad file raises ConfigError naming the file, line, field and value; an unreachable or
 out-of-limit reference raises ConfigError at the trajectory field. `actuators` replaces the case's
-model.actuators (as `armbench run --actuators`).)doc");
-  c.def(py::init(&load), py::arg("yaml"), py::arg("actuators") = py::none())
+model.actuators (as `armbench run --actuators`); overrides are "KEY=VALUE" texts as `--set`
+("controllers.sofc.gamma=0.5", "plant.actuators.J3.motor.kt=0.06"); armbench.Env takes a dict.)doc");
+  c.def(py::init(&load), py::arg("yaml"), py::arg("actuators") = py::none(),
+        py::arg("overrides") = std::vector<std::string>{})
       .def_property_readonly("name", [](const CaseData& d) { return d.cfg.name; }, "The case name (metrics.csv).")
       .def_property_readonly("description", [](const CaseData& d) { return d.cfg.description; })
       .def_property_readonly("file", [](const CaseData& d) { return d.cfg.file.string(); }, "The YAML read.")

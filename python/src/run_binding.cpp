@@ -10,6 +10,7 @@
 #include "control/controller_kinds.hpp"
 #include "experiment/case_runner.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/overrides.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/run_target.hpp"
 
@@ -25,6 +26,7 @@ struct RunRequest {
   std::optional<int> cycles;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> initial_state, actuators;
+  std::vector<std::string> overrides;  ///< "KEY=VALUE", as --set (experiment/overrides.hpp)
   int jobs = 2;
   bool force = false, quiet = true;
 };
@@ -45,6 +47,7 @@ experiment::RunOptions options_of(const RunRequest& r) {
   o.seed = r.seed;
   if (r.initial_state) o.initial_state_dir = *r.initial_state;
   if (r.actuators) o.actuators = *r.actuators;
+  o.overrides = experiment::parse_overrides(r.overrides);
   o.jobs = r.jobs;
   o.quiet = r.quiet;
   o.argv = {"python", "armbench.run", r.case_yaml, "--out", r.out};
@@ -91,14 +94,16 @@ void bind_run(py::module_& m) {
       "run_case",
       [](std::string case_yaml, std::string out, std::optional<std::vector<std::string>> controllers,
          std::optional<int> cycles, std::optional<std::uint64_t> seed, std::optional<std::string> initial_state,
-         std::optional<std::string> actuators, int jobs, bool force, bool quiet) {
+         std::optional<std::string> actuators, std::vector<std::string> overrides, int jobs, bool force, bool quiet) {
         return run_case(RunRequest{std::move(case_yaml), std::move(out), std::move(controllers), cycles, seed,
-                                   std::move(initial_state), std::move(actuators), jobs, force, quiet});
+                                   std::move(initial_state), std::move(actuators), std::move(overrides), jobs, force,
+                                   quiet});
       },
       py::arg("case_yaml"), py::arg("out"), py::arg("controllers") = py::none(), py::arg("cycles") = py::none(),
       py::arg("seed") = py::none(), py::arg("initial_state") = py::none(), py::arg("actuators") = py::none(),
-      py::arg("jobs") = 2, py::arg("force") = false, py::arg("quiet") = true,
+      py::arg("overrides") = std::vector<std::string>{}, py::arg("jobs") = 2, py::arg("force") = false, py::arg("quiet") = true,
       R"doc(Runs a case file as `armbench run CASE --out OUT` does and returns what it wrote (file paths).
+overrides: "KEY=VALUE" texts, as `--set KEY=VALUE` (experiment/overrides.hpp).
 
 The --out policy applies: a new path or an empty directory is written, a previous run's output only
 with force=True, anything else raises OutputRefused before anything is written. The GIL is

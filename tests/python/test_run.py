@@ -80,5 +80,21 @@ def test_usage_errors(case2_inputs, tmp_path):
     with pytest.raises(armbench.ConfigError, match="nosuch"):
         armbench.run(case2_inputs["case"], tmp_path / "y", controllers=["nosuch"],
                      initial_state=case2_inputs["initial_state"])
-    with pytest.raises(NotImplementedError, match="override"):
-        armbench.run(case2_inputs["case"], tmp_path / "z", overrides={"sofc.gamma": 0.5})
+
+
+def test_overrides_are_the_clis_set(armbench_exe, case2_inputs, tmp_path):
+    i = case2_inputs
+    common = dict(controllers=["sofc"], initial_state=i["initial_state"], actuators=i["actuators"])
+    cli = cli_run(armbench_exe, i["case"], "--out", tmp_path / "cli", "--controllers", "sofc", "--initial-state",
+                  i["initial_state"], "--actuators", i["actuators"], "--set", "controllers.sofc.gamma=0.35",
+                  "--set", "plant.friction=false")
+    assert cli.returncode == 0, cli.stderr
+    r = armbench.run(i["case"], tmp_path / "py", overrides={"controllers.sofc.gamma": 0.35, "plant.friction": False},
+                     **common)
+    assert (tmp_path / "py" / "metrics.csv").read_bytes() == (tmp_path / "cli" / "metrics.csv").read_bytes()
+    plain = armbench.run(i["case"], **common)
+    assert not r.metrics["rms_error"].equals(plain.metrics["rms_error"])  # the overrides changed the run
+    bad = cli_run(armbench_exe, i["case"], "--out", tmp_path / "bad", "--set", "controllers.sofc.gamma=-1")
+    with pytest.raises(armbench.ConfigError) as e:
+        armbench.run(i["case"], tmp_path / "bad_py", overrides=["controllers.sofc.gamma=-1"])
+    assert bad.returncode == 2 and bad.stderr.strip() == "armbench: error: " + str(e.value)
