@@ -44,7 +44,8 @@ set(_armbench_public_results_format results_format
     experiment/results_format.hpp)
 set(_armbench_public_case case
     experiment/case_config.hpp experiment/cycle_record.hpp experiment/learned_state.hpp
-    experiment/metrics.hpp experiment/output_policy.hpp experiment/reference.hpp experiment/timeseries_csv.hpp)
+    experiment/metrics.hpp experiment/output_policy.hpp experiment/overrides.hpp experiment/reference.hpp
+    experiment/timeseries_csv.hpp)
 set(_armbench_public_experiment experiment
     experiment/case_runner.hpp experiment/run_target.hpp)
 

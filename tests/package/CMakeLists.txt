@@ -4,5 +4,5 @@
 add_test(NAME package.install_and_consume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-set_tests_properties(package.install_and_consume PROPERTIES LABELS "package_dev" TIMEOUT 600
+set_tests_properties(package.install_and_consume PROPERTIES LABELS "package" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "package: ok")
