@@ -43,6 +43,23 @@ void check_run_inputs(const RunArgs& args, const experiment::RunOptions& o,
   }
 }
 
+/// The runner's options from the parsed arguments (`controllers_given`: --controllers was given,
+/// even as '': then it must name controllers).
+experiment::RunOptions run_options(const RunArgs& args, bool controllers_given) {
+  experiment::RunOptions o;
+  o.out = args.out;
+  if (controllers_given) o.controllers = experiment::parse_controller_list(args.controllers);
+  if (args.cycles > 0) o.cycles = args.cycles;
+  if (args.seed >= 0) o.seed = static_cast<std::uint64_t>(args.seed);
+  if (!args.initial_state.empty()) o.initial_state_dir = args.initial_state;
+  if (!args.actuators.empty()) o.actuators = args.actuators;
+  o.overrides = experiment::parse_overrides(args.sets);
+  o.quiet = args.quiet;
+  o.jobs = args.jobs;
+  o.argv = armbench::app::invocation_argv();
+  return o;
+}
+
 std::function<int()> setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run one case file (experiments/caseN.yaml) on the simulated robot");
@@ -69,18 +86,7 @@ std::function<int()> setup_run(CLI::App& root) {
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-render", args->no_render, "skip the stills / frames / video");
   return [args, controllers_option]() -> int {
-    experiment::RunOptions o;
-    o.out = args->out;
-    if (controllers_option->count() > 0)  // given, even as '': then it must name controllers
-      o.controllers = experiment::parse_controller_list(args->controllers);
-    if (args->cycles > 0) o.cycles = args->cycles;
-    if (args->seed >= 0) o.seed = static_cast<std::uint64_t>(args->seed);
-    if (!args->initial_state.empty()) o.initial_state_dir = args->initial_state;
-    if (!args->actuators.empty()) o.actuators = args->actuators;
-    o.overrides = experiment::parse_overrides(args->sets);
-    o.quiet = args->quiet;
-    o.jobs = args->jobs;
-    o.argv = armbench::app::invocation_argv();
+    experiment::RunOptions o = run_options(*args, controllers_option->count() > 0);
     std::optional<experiment::Thresholds> thresholds;
     if (!args->check_thresholds.empty()) thresholds = experiment::load_thresholds(args->check_thresholds);
     check_run_inputs(*args, o, thresholds);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The installed C++ package, from outside the tree (issue 16):
-#   1. `cmake --install BUILD --prefix SCRATCH/prefix`;
+#   1. `cmake --install BUILD --prefix SCRATCH/prefix` (components Unspecified and development);
 #   2. only public headers are installed (a private one, plant/multibody_world.hpp, is not), each
 #      compiles on its own from the prefix, and no installed file names the source or build tree;
 #   3. a consumer project (consumer/) finds the package with find_package(armbench CONFIG), links
@@ -14,7 +14,14 @@ rm -rf "$scratch"   # the test's own scratch directory (under the build tree), m
 mkdir -p "$scratch"
 prefix=$scratch/prefix
 
-cmake --install "$build" --prefix "$prefix" > "$scratch/install.log"
+# The components that install under the prefix (the models are in Unspecified; the hw target's
+# `rt` component names an absolute /etc path, which --prefix does not move).
+for component in Unspecified development; do
+  cmake --install "$build" --prefix "$prefix" --component "$component"
+done > "$scratch/install.log"
+if grep -v -F "$prefix" "$scratch/install.log" | grep -q -e "Installing:" -e "Up-to-date:"; then
+  echo "FAIL: cmake --install wrote outside the prefix:"; grep -v -F "$prefix" "$scratch/install.log"; exit 1
+fi
 inc=$prefix/include/armbench
 test -f "$inc/control/controller_factory.hpp" || { echo "FAIL: public header not installed"; exit 1; }
 if [ -e "$inc/plant/multibody_world.hpp" ] || [ -e "$inc/control/core/composed_controller.hpp" ]; then
