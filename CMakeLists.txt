@@ -39,10 +39,11 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment identify render app)
+foreach(layer common control kinematics trajectory model plant experiment identify render dashboard app)
   add_subdirectory(src/${layer})
 endforeach()
 
+add_subdirectory(web)  # the dashboard page of `armbench serve`
 if(ARMBENCH_BUILD_HW)
   add_subdirectory(hw)
 endif()

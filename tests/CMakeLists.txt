@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One folder per layer, each owning its own CMakeLists.txt (src/common is tested through its users).
-foreach(layer control kinematics trajectory model plant experiment identify render app lint results)
+foreach(layer control kinematics trajectory model plant experiment identify render dashboard app lint results)
   add_subdirectory(${layer})
 endforeach()
 if(ARMBENCH_BUILD_HW)

@@ -39,6 +39,7 @@ std::function<int()> add_readings_command(CLI::App& root);
 std::function<int()> add_render_command(CLI::App& root);  ///< only in a build with the renderer
 std::function<int()> add_reproduce_command(CLI::App& root);
 std::function<int()> add_run_command(CLI::App& root);
+std::function<int()> add_serve_command(CLI::App& root);
 
 /// Every subcommand of the program, in the order `armbench --help` lists them.
 std::vector<CommandEntry> all_commands();

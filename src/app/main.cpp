@@ -29,6 +29,7 @@ std::vector<CommandEntry> all_commands() {
 #endif
       {"reproduce", add_reproduce_command},
       {"run", add_run_command},
+      {"serve", add_serve_command},
   };
 }
 

@@ -38,6 +38,8 @@ struct Job {
   // results
   std::vector<CycleRecord> cycles;
   std::string learned_reported, learned_final;
+  std::string learned_last;  ///< with a monitor: after the last completed cycle (what a stop writes)
+  bool stopped = false;      ///< the monitor stopped this job
   std::exception_ptr error;
 };
 
@@ -130,27 +132,41 @@ void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) 
   }
 }
 
+std::string learned_state_text(const control::Controller& c) {
+  std::ostringstream state;
+  c.save_learned_state(state);
+  return state.str();
+}
+
 // One job: every cycle of one controller, its learned state carried across cycles and saved after
 // the reported cycle and (long runs) after the last. Exceptions are kept for the caller.
-void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, Job& job) {
+void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, RunMonitor* monitor,
+             Job& job) {
   try {
     const ControllerRun& run = *job.run;
     plant::RobotPlant plant(p.robot, p.actuators, popt);
     std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
     if (job.initial_state) load_initial_state(*controller, p.cfg, *job.initial_state);
+    RecordObserver live;
+    if (monitor) {
+      job.learned_last = learned_state_text(*controller);
+      live = [monitor, n = p.ref.size()](const CycleRecord& rec) { return monitor->on_sample(rec, n); };
+    }
     const int total = run.total_cycles();
     for (int c = 1; c <= total; ++c) {
-      job.cycles.push_back(run_cycle(plant, *controller, p.ref, run.name, c));
+      CycleRecord rec = run_cycle(plant, *controller, p.ref, run.name, c, {}, live);
+      if (rec.size() < p.ref.size()) {  // stopped by the monitor: the cycle in progress is dropped
+        job.stopped = true;
+        return;
+      }
+      job.cycles.push_back(std::move(rec));
       progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
                     ": RMS " + rms_summary(p.cfg.name, job.cycles.back()));
-      std::ostringstream state;
-      if (c == run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_reported = state.str();
-      }
-      if (c == total && total != run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_final = state.str();
+      if (c == run.cycles) job.learned_reported = learned_state_text(*controller);
+      if (c == total && total != run.cycles) job.learned_final = learned_state_text(*controller);
+      if (monitor) {
+        job.learned_last = learned_state_text(*controller);
+        monitor->on_cycle(job.cycles.back(), compute_metrics(p.cfg.name, job.cycles.back()));
       }
     }
   } catch (...) {
@@ -160,7 +176,7 @@ void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& p
 
 // Runs every job on up to `jobs` threads, longest first so two threads finish together; the order
 // does not affect any output. Rethrows the first job's error (in case-file order).
-void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, int jobs) {
+void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, RunMonitor* monitor, int jobs) {
   std::vector<std::size_t> order(p.jobs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -168,7 +184,7 @@ void run_jobs(PreparedCase& p, const plant::PlantOptions& popt, Progress& progre
   });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < order.size(); i = next++) run_job(p, popt, progress, p.jobs[order[i]]);
+    for (std::size_t i = next++; i < order.size(); i = next++) run_job(p, popt, progress, monitor, p.jobs[order[i]]);
   };
   const int nthreads = std::max(1, std::min<int>(jobs, static_cast<int>(p.jobs.size())));
   if (nthreads == 1) {
@@ -196,7 +212,10 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
       result.rows.insert(result.rows.end(), rows.begin(), rows.end());
       result.simulated_time_s += p.ref.duration();
     }
-    write_file_atomically(learned_state_file(dir, j.run->name), j.learned_reported);
+    // A stopped run keeps what was learned up to its last completed cycle.
+    const std::string& learned = j.learned_reported.empty() ? j.learned_last : j.learned_reported;
+    write_file_atomically(learned_state_file(dir, j.run->name), learned);
+    if (j.stopped) result.stopped_early = true;
     if (!j.learned_final.empty())
       write_file_atomically(dir / final_learned_state_file_name(j.run->name), j.learned_final);
   }
@@ -222,6 +241,10 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   manifest["control_rate_hz"] = p.cfg.control_rate_hz;
   manifest["physics_dt"] = p.cfg.plant.physics_dt;
   if (p.state_dir) manifest["initial_state_from"] = published(opt, *p.state_dir);
+  if (result.stopped_early) {
+    manifest["stopped_early"] = true;
+    for (const Job& j : p.jobs) manifest["completed_cycles"][j.run->name] = j.cycles.size();
+  }
   for (auto& f : manifest["input_files"]) f["path"] = published(opt, f["path"].get<std::string>());
   write_file_atomically(dir / kManifestFileName, manifest.dump(2) + "\n");
 }
@@ -244,7 +267,7 @@ CaseResult run_case(const fs::path& case_yaml, const RunOptions& opt) {
 
   StagingDir staging(opt.out);  // outputs appear complete or not at all
   Progress progress(opt.quiet);
-  run_jobs(p, popt, progress, opt.jobs);
+  run_jobs(p, popt, progress, opt.monitor, opt.jobs);
 
   CaseResult result = write_outputs(p, staging.path());
   result.dir = opt.out;

@@ -13,6 +13,10 @@
 //          the reported cycle: the paper's count; what later cases load) and, for long runs,
 //          learned_<controller>_final.txt, manifest.json. Written to a temporary sibling and
 //          renamed on success: a failed run leaves no half-written <out>.
+// Live   : with RunOptions::monitor (run_monitor.hpp) every sample and cycle is shown to it as it
+//          is made, and it may stop the run: then the completed cycles are written as above,
+//          learned_<controller>.txt holds the state after the last completed cycle (or the initial
+//          state), and manifest.json says "stopped_early": true with "completed_cycles".
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -23,6 +27,7 @@
 
 #include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/run_monitor.hpp"
 
 namespace armbench::experiment {
 
@@ -42,6 +47,8 @@ struct RunOptions {
   /// Called with the staged directory, every number written, just before it is published (the
   /// renderings of `armbench run`).
   std::function<void(const std::filesystem::path& staged_dir)> before_publish;
+  /// Sees every sample and cycle while the run goes on, and may stop it (run_monitor.hpp).
+  RunMonitor* monitor = nullptr;
 };
 
 struct CaseResult {
@@ -51,6 +58,7 @@ struct CaseResult {
   std::map<std::string, int> reported_cycles;
   double wall_time_s = 0.0;
   double simulated_time_s = 0.0;
+  bool stopped_early = false;  ///< the monitor stopped the run (only completed cycles are written)
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);

@@ -31,7 +31,8 @@ void check_not_diverged(const JointSample& measured, double t, const std::string
 }  // namespace
 
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
-                      const std::string& controller_name, int cycle, const SampleObserver& observer) {
+                      const std::string& controller_name, int cycle, const SampleObserver& observer,
+                      const RecordObserver& live) {
   CycleRecord rec;
   rec.controller = controller_name;
   rec.cycle = cycle;
@@ -57,6 +58,7 @@ CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller,
       rec.tool_reference.push_back(ref.tool_mm[k]);
       rec.tool_measured.push_back(tool_point_mm(measured));
     }
+    if (live && !live(rec)) break;
     plant.set_voltage(command);
     plant.advance(period);
   }

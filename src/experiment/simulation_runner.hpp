@@ -22,9 +22,13 @@ namespace armbench::experiment {
 
 /// Called after the controller's update of sample k (for tools that read its internals).
 using SampleObserver = std::function<void(std::size_t k)>;
+/// Called after sample k is recorded, with the record so far; false stops the cycle there (the
+/// returned record is then shorter than the reference: a live view's stop, run_monitor.hpp).
+using RecordObserver = std::function<bool(const CycleRecord& so_far)>;
 
 CycleRecord run_cycle(plant::RobotPlant& plant, control::Controller& controller, const ReferenceTable& ref,
-                      const std::string& controller_name, int cycle, const SampleObserver& observer = {});
+                      const std::string& controller_name, int cycle, const SampleObserver& observer = {},
+                      const RecordObserver& live = {});
 
 /// "bullet <btGetVersion()>" for the manifest.
 std::string bullet_runtime_version();

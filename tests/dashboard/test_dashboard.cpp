@@ -1,0 +1,147 @@
+// armbench serve's parts without a network: which files are served (path traversal refused), the
+// Foxglove framing and channel schemas, and the run request's validation (the parameter schema's
+// message for a bad value, nothing written, unknown fields refused).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "dashboard/foxglove_channels.hpp"
+#include "dashboard/run_request.hpp"
+#include "dashboard/static_files.hpp"
+#include "experiment/case_config.hpp"
+#include "../experiment/test_support.hpp"
+
+namespace armbench::dashboard {
+namespace {
+
+namespace fs = std::filesystem;
+using experiment::testing::scratch;
+using experiment::testing::source_dir;
+using experiment::testing::write_text;
+using nlohmann::json;
+
+TEST(StaticFiles, ServesFilesUnderTheRootAndNothingOutside) {
+  const fs::path dir = scratch("static_files");
+  write_text(dir / "root/index.html", "<html>");
+  write_text(dir / "root/sub/a b.js", "x");
+  write_text(dir / "root/.hidden", "secret");
+  write_text(dir / "secret.txt", "outside");
+  fs::create_symlink(dir / "secret.txt", dir / "root/link.txt");
+  const fs::path root = dir / "root";
+  EXPECT_EQ(resolve_static(root, "/"), fs::canonical(root / "index.html"));
+  EXPECT_EQ(resolve_static(root, "/sub/a%20b.js"), fs::canonical(root / "sub/a b.js"));
+  for (const char* bad : {"/../secret.txt", "/sub/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt",
+                          "/link.txt", "/.hidden", "/sub/%00", "/sub\\..\\..\\secret.txt", "/%zz", "/%2", "secret.txt",
+                          "//etc/passwd", "/nonexistent", "/sub"})
+    EXPECT_EQ(resolve_static(root, bad), std::nullopt) << bad;
+  EXPECT_EQ(mime_type("app.js"), "application/javascript");
+}
+
+TEST(Foxglove, MessageDataFrameIsOpcodeThenLittleEndianIdAndTimestamp) {
+  const auto h = message_data_header(0x04030201u, 0x0c0b0a0908070605ull);
+  const std::array<std::uint8_t, 13> expected{0x01, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  EXPECT_EQ(h, expected);
+}
+
+TEST(Foxglove, AdvertisesEveryChannelWithJsonEncodingAndAJsonSchema) {
+  const json a = advertise();
+  EXPECT_EQ(a["op"], "advertise");
+  ASSERT_EQ(a["channels"].size(), kChannelCount);
+  for (const json& c : a["channels"]) {
+    EXPECT_EQ(c["encoding"], "json");
+    EXPECT_EQ(c["schemaEncoding"], "jsonschema");
+    const json schema = json::parse(c["schema"].get<std::string>());
+    EXPECT_EQ(schema["type"], "object");
+    EXPECT_TRUE(is_channel(c["id"].get<std::uint32_t>()));
+  }
+  EXPECT_FALSE(is_channel(0));
+  EXPECT_FALSE(is_channel(kChannelCount + 1));
+}
+
+TEST(Foxglove, PayloadsCarryEveryRequiredFieldOfTheirSchema) {
+  experiment::CycleRecord rec;
+  rec.controller = "sofc";
+  rec.cycle = 2;
+  rec.t = {0.0, 0.005};
+  rec.reference = {{}, {1, 2, 3, 4, 5, 6}};
+  rec.measured = {{}, {1, 1, 1, 1, 1, 1}};
+  rec.command = rec.fuzzy = rec.network = rec.measured;
+  const std::vector<std::pair<Channel, std::string>> payloads = {
+      {Channel::joint_states, joint_states_payload(rec, 10)},
+      {Channel::tracking_error, tracking_error_payload(rec, 10)},
+      {Channel::control_voltage, control_voltage_payload(rec, 10)},
+      {Channel::tool_pose, tool_pose_payload(rec, 10)}};
+  for (const auto& [channel, text] : payloads) {
+    const json schema = json::parse(channels()[static_cast<std::size_t>(channel) - 1].schema);
+    const json payload = json::parse(text);
+    for (const json& field : schema["required"]) EXPECT_TRUE(payload.contains(field.get<std::string>())) << text;
+    EXPECT_EQ(payload["k"], 1);
+    EXPECT_EQ(payload["samples"], 10);
+  }
+  EXPECT_EQ(json::parse(tracking_error_payload(rec, 10))["error"][5], 5.0);  // e = theta_r - theta_y
+}
+
+ServeDirs dirs(const fs::path& runs) {
+  return {source_dir() / "experiments", source_dir() / "results", runs, source_dir() / "web"};
+}
+
+RequestError refused(const json& body, const ServeDirs& d) {
+  try {
+    plan_run(body, d, 1);
+  } catch (const RequestError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted: " << body.dump();
+  return RequestError("", "");
+}
+
+TEST(RunRequest, AnInvalidParameterNamesItsFieldAndBoundAndLeavesNothing) {
+  const fs::path runs = scratch("request_invalid") / "runs";
+  const RequestError e =
+      refused({{"case", "case2"}, {"parameters", {{"sofc.gamma", {-1, 0.7, 0.7, 0.7, 0.7}}}}}, dirs(runs));
+  EXPECT_EQ(e.field(), "sofc.gamma");
+  EXPECT_NE(std::string(e.what()).find("[0, inf)"), std::string::npos) << e.what();
+  EXPECT_TRUE(!fs::exists(runs) || fs::is_empty(runs));
+}
+
+TEST(RunRequest, RefusesUnknownFieldsBadNamesAndCrossFieldViolations) {
+  const fs::path runs = scratch("request_refused") / "runs";
+  const ServeDirs d = dirs(runs);
+  EXPECT_EQ(refused({{"case", "case2"}, {"sped", 10}}, d).field(), "sped");
+  EXPECT_EQ(refused({{"case", "../experiments/case2"}}, d).field(), "case");
+  EXPECT_EQ(refused({{"case", "nosuchcase"}}, d).field(), "case");
+  EXPECT_EQ(refused({{"case", "case2"}, {"speed", 0}}, d).field(), "speed");
+  EXPECT_EQ(refused({{"case", "case2"}, {"controllers", {"sofc", "sofc"}}}, d).field(), "controllers");
+  EXPECT_EQ(refused({{"case", "case2"}, {"parameters", {{"sofc.nosuch", 1}}}}, d).field(), "sofc.nosuch");
+  EXPECT_EQ(refused({{"case", "case2"}, {"parameters", {{"sofc.gamma", "abc"}}}}, d).field(), "sofc.gamma");
+  EXPECT_EQ(refused({{"case", "case2"}, {"initial_state", "run:../x"}}, d).field(), "initial_state");
+  // mu_initial outside [mu_min, mu_max]: a rule across fields, found by the case reader.
+  const RequestError cross = refused({{"case", "case2"}, {"parameters", {{"rbfn.mu_initial", 1e9}}}}, d);
+  EXPECT_NE(std::string(cross.what()).find("mu"), std::string::npos) << cross.what();
+  EXPECT_TRUE(!fs::exists(runs) || fs::is_empty(runs));
+}
+
+TEST(RunRequest, AValidRequestWritesACaseFileThatArmbenchRunReadsBack) {
+  const fs::path runs = scratch("request_valid") / "runs";
+  const RunPlan plan = plan_run({{"case", "case2"},
+                                 {"controllers", {"sfrbfnc"}},
+                                 {"speed", 10},
+                                 {"cycles", 2},
+                                 {"parameters", {{"sofc.gamma", {0.5, 0.6, 0.7, 0.8, 0.9}}, {"rbfn.eta", 5}}}},
+                                dirs(runs), 1);
+  EXPECT_EQ(plan.id, "case2-0001");
+  EXPECT_EQ(plan.speed, 10.0);
+  EXPECT_EQ(plan.options.cycles, 2);
+  EXPECT_FALSE(plan.options.initial_state_dir);
+  const experiment::CaseConfig cfg = experiment::load_case(plan.case_file);
+  const auto& c = cfg.find("sfrbfnc")->config;
+  EXPECT_EQ(c.sofc.gamma, (std::vector<double>{0.5, 0.6, 0.7, 0.8, 0.9}));
+  EXPECT_EQ(c.rbfn.eta, 5.0);
+  EXPECT_TRUE(cfg.initial_state_from.empty());
+  EXPECT_EQ(plan.options.argv[1], "run");  // the manifest's argv repeats it with armbench run
+  // The next request gets the next free id.
+  EXPECT_EQ(plan_run({{"case", "case2"}}, dirs(runs), 1).id, "case2-0002");
+}
+
+}  // namespace
+}  // namespace armbench::dashboard
