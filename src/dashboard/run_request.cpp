@@ -112,7 +112,8 @@ YAML::Node case_document(const json& body, const fs::path& case_file) {
 }
 
 // Model paths absolute (the derived file lives elsewhere); learned state chosen by the request.
-void rebase(YAML::Node& root, const fs::path& case_dir) {
+// Returns the case's initial_state_from (what "initial_state": "results" resolves in results/).
+std::string rebase(YAML::Node& root, const fs::path& case_dir) {
   if (!root.IsMap()) throw RequestError("case_text", "a case file must be a mapping");
   if (root["model"].IsMap())
     for (const char* key : {"urdf", "actuators"})
@@ -120,7 +121,9 @@ void rebase(YAML::Node& root, const fs::path& case_dir) {
         fs::path p = root["model"][key].as<std::string>();
         if (p.is_relative()) root["model"][key] = (case_dir / p).lexically_normal().string();
       }
+  const std::string from = root["initial_state_from"].IsScalar() ? root["initial_state_from"].as<std::string>() : "";
   root.remove("initial_state_from");
+  return from;
 }
 
 std::string free_id(const ServeDirs& dirs, const std::string& case_name, int serial) {
@@ -148,10 +151,15 @@ std::vector<std::string> controllers_of(const json& body, const experiment::Case
   return names;
 }
 
-std::optional<fs::path> state_dir_of(const json& body, const ServeDirs& dirs, const std::string& case_name) {
+std::optional<fs::path> state_dir_of(const json& body, const ServeDirs& dirs, const std::string& from) {
+  if (body.contains("initial_state") && !body["initial_state"].is_string())
+    throw RequestError("initial_state", "initial_state must be none, results or run:<id>");
   const std::string choice = body.value("initial_state", std::string("none"));
   if (choice == "none") return std::nullopt;
-  if (choice == "results") return dirs.results / case_name;
+  if (choice == "results") {
+    if (from.empty() || !plain_name(from)) throw RequestError("initial_state", "the case names no initial_state_from");
+    return dirs.results / from;
+  }
   if (choice.rfind("run:", 0) == 0 && plain_name(choice.substr(4))) {
     const fs::path dir = dirs.runs / choice.substr(4);
     if (experiment::recognise_output(dir) == experiment::OutputKind::run) return dir;
@@ -170,7 +178,7 @@ double number_in(const json& body, const char* field, double fallback, double lo
 }
 
 // What plan_run checks once the derived case file exists; RequestError on the first problem.
-void check_plan(const json& body, const ServeDirs& dirs, const std::string& case_name, RunPlan& plan) {
+void check_plan(const json& body, const ServeDirs& dirs, const std::string& state_from, RunPlan& plan) {
   try {
     const experiment::CaseConfig cfg = experiment::load_case(plan.case_file);
     experiment::validate_case_inputs(cfg);
@@ -184,7 +192,7 @@ void check_plan(const json& body, const ServeDirs& dirs, const std::string& case
         throw RequestError("cycles", "cycles must be an integer in 1..1000");
       o.cycles = c.get<int>();
     }
-    o.initial_state_dir = state_dir_of(body, dirs, case_name);
+    o.initial_state_dir = state_dir_of(body, dirs, state_from);
     const std::vector<std::string> names = o.controllers.empty() ? [&] {
       std::vector<std::string> all;
       for (const auto& r : cfg.controllers) all.push_back(r.name);
@@ -225,7 +233,7 @@ RunPlan plan_run(const json& body, const ServeDirs& dirs, int serial) {
   RunPlan plan;
   plan.speed = number_in(body, "speed", 1.0, 0.0, kMaxSpeed);
   YAML::Node root = case_document(body, case_file);
-  rebase(root, fs::absolute(case_file).parent_path());
+  const std::string state_from = rebase(root, fs::absolute(case_file).parent_path());
   if (body.contains("parameters")) apply_parameters(body["parameters"], root);
   std::error_code ec;
   fs::create_directories(dirs.runs, ec);
@@ -238,7 +246,7 @@ RunPlan plan_run(const json& body, const ServeDirs& dirs, int serial) {
   experiment::write_file_atomically(plan.case_file, "# written by armbench serve for run " + plan.id + "\n" +
                                                         out.c_str() + "\n");
   try {
-    check_plan(body, dirs, case_name, plan);
+    check_plan(body, dirs, state_from, plan);
   } catch (...) {
     fs::remove(plan.case_file, ec);  // ours: nothing is left behind by a refused request
     throw;
@@ -288,8 +296,10 @@ json case_description(const ServeDirs& dirs, const std::string& case_name) {
   json controllers = json::array();
   for (const auto& r : cfg.controllers) controllers.push_back(r.name);
   std::error_code ec;
-  const bool has_results = fs::is_directory(dirs.results / case_name, ec);
+  const std::string& from = cfg.initial_state_from;
+  const bool has_results = !from.empty() && plain_name(from) && fs::is_directory(dirs.results / from, ec);
   return {{"name", case_name},
+          {"results_from", from},
           {"description", cfg.description},
           {"controllers", controllers},
           {"paper_joints", c.paper_joints},

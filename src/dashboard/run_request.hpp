@@ -6,7 +6,8 @@
 //    "case_text": "...",                    or that case edited in the page (YAML text)
 //    "controllers": ["sofc", "sfrbfnc"],    a subset of the case's controllers (default: all)
 //    "initial_state": "none" | "results" | "run:<id>",   learned state from nothing, from
-//                                           <results_dir>/<case>/, or from an earlier dashboard run
+//                                           <results_dir>/<the case's initial_state_from>/ (as
+//                                           armbench reproduce chains them), or an earlier dashboard run
 //    "cycles": 1..1000,                     override of the case's cycles
 //    "speed": 1,                            simulated s per wall s (1 = real time, 200 Hz)
 //    "parameters": {"sofc.gamma": [0.7, 0.7, 0.7, 0.7, 0.7], "rbfn.eta": 10, ...}}

@@ -17,7 +17,7 @@ export class RunForm {
     $("controllers").innerHTML = "<legend>Controllers</legend>" + d.controllers.map((c) =>
       `<label class="inline"><input type="checkbox" name="controller" value="${c}" ${c === "sofc" || c === "sfrbfnc" ? "checked" : ""}> ${c}</label>`).join("");
     const states = [["none", "none (initial)"]];
-    if (d.results_state) states.push(["results", `committed results/${d.name}`]);
+    if (d.results_state) states.push(["results", `as the case file: results/${d.results_from}`]);
     for (const r of earlierRuns) states.push([`run:${r.id}`, `earlier run ${r.id}`]);
     $("initial-state").innerHTML = states.map(([v, t]) => `<option value="${v}">${t}</option>`).join("");
     if (d.results_state) $("initial-state").value = "results";

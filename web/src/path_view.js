@@ -9,8 +9,8 @@ export class PathView {
     this.canvas = canvas;
     this.ctx = canvas.getContext("2d");
     this.reset([]);
-    const tick = () => { if (this.dirty) this.draw(); requestAnimationFrame(tick); };
-    requestAnimationFrame(tick);
+    // Redrawn at most every 250 ms: the stream comes at up to 200 messages/s per controller.
+    setInterval(() => { if (this.dirty) this.draw(); }, 250);
   }
 
   reset(controllers) {

@@ -24,8 +24,8 @@ export class JointPlots {
     this.charts = [];
     this.coverage = {}; // plot name -> {min t, max t, points} of the samples received (the browser test reads it)
     this.dirty = false;
-    const tick = () => { if (this.dirty) this.redraw(); requestAnimationFrame(tick); };
-    requestAnimationFrame(tick);
+    // Redrawn at most every 250 ms: the stream comes at up to 200 messages/s per controller.
+    setInterval(() => { if (this.dirty) this.redraw(); }, 250);
   }
 
   reset(controllers, voltageOf) {

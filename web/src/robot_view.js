@@ -1,13 +1,13 @@
 // The 3D robot: the project's URDF (robot.urdf, bundled beside the page) loaded by urdf-loader
 // into three.js, posed by the streamed joint states of one controller, the reference pose as a
-// faint ghost. Drawn on demand (at most once per animation frame).
+// faint ghost. Drawn on demand (at most 10 times a second).
 import * as THREE from "three";
 import URDFLoader from "urdf-loader";
 import { URDF_JOINTS, toSI } from "./units.js";
 
 export class RobotView {
   constructor(canvas) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0xf7f9fc);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(40, canvas.width / canvas.height, 0.01, 20);
@@ -23,8 +23,8 @@ export class RobotView {
     this.scene.add(grid);
     this.robot = null;
     this.dirty = true;
-    const tick = () => { if (this.dirty) this.draw(); requestAnimationFrame(tick); };
-    requestAnimationFrame(tick);
+    // Redrawn at most every 100 ms: the stream comes at up to 200 messages/s per controller.
+    setInterval(() => { if (this.dirty) this.draw(); }, 100);
   }
 
   async load(url) {
