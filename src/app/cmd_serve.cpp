@@ -36,15 +36,16 @@ void check_exposure(const ServeArgs& a) {
   if (ec) throw experiment::UsageError("--bind '" + a.bind + "' is not an IP address");
   if (!address.is_loopback() && a.token.empty())
     throw experiment::UsageError("--bind " + a.bind + " is reachable from other machines: give --token");
-  if (!a.token.empty() && a.token.size() < 16)
-    throw experiment::UsageError("--token must be at least 16 characters");
+  if (!a.token.empty() && a.token.size() < 16) throw experiment::UsageError("--token must be at least 16 characters");
 }
 
 std::function<int()> setup_serve(CLI::App& root) {
   auto a = std::make_shared<ServeArgs>();
-  CLI::App* cmd = root.add_subcommand("serve", "Live dashboard: run cases from the browser, stream them (Foxglove WebSocket)");
+  CLI::App* cmd =
+      root.add_subcommand("serve", "Live dashboard: run cases from the browser, stream them (Foxglove WebSocket)");
   cmd->footer(armbench::app::kExitCodeFooter);
-  cmd->add_option("--port", a->port, "TCP port (0: any free one, printed)")->check(armbench::app::plain_integer(0, 65535));
+  cmd->add_option("--port", a->port, "TCP port (0: any free one, printed)")
+      ->check(armbench::app::plain_integer(0, 65535));
   cmd->add_option("--bind", a->bind, "address to listen on (default 127.0.0.1; any other needs --token)");
   cmd->add_option("--token", a->token, "secret every request must carry (Bearer header or ?token=)");
   cmd->add_option("--cases", a->cases, "directory of the case files offered");

@@ -103,7 +103,8 @@ std::vector<ChannelInfo> make_channels() {
 
 json head(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
   const std::size_t k = rec.size() - 1;
-  return {{"controller", rec.controller}, {"cycle", rec.cycle}, {"k", k}, {"samples", samples_per_cycle}, {"t", rec.t[k]}};
+  return {
+      {"controller", rec.controller}, {"cycle", rec.cycle}, {"k", k}, {"samples", samples_per_cycle}, {"t", rec.t[k]}};
 }
 
 json point(const experiment::CartesianSample& p) { return {{"x", p[0]}, {"y", p[1]}, {"z", p[2]}}; }

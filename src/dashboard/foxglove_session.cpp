@@ -21,9 +21,7 @@ std::string unknown_field(const json& obj, std::initializer_list<const char*> al
   return {};
 }
 
-bool is_u32(const json& v) {
-  return v.is_number_unsigned() && v.get<std::uint64_t>() <= 0xffffffffULL;
-}
+bool is_u32(const json& v) { return v.is_number_unsigned() && v.get<std::uint64_t>() <= 0xffffffffULL; }
 
 }  // namespace
 

@@ -24,8 +24,8 @@ void RunManager::start(RunPlan plan) {
   const auto epoch_ns = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
           .count());
-  publisher_ = std::make_unique<LivePublisher>(hub_, plan.speed, plan.sample_period_s, epoch_ns,
-                                               [this] { publish_status(); });
+  publisher_ =
+      std::make_unique<LivePublisher>(hub_, plan.speed, plan.sample_period_s, epoch_ns, [this] { publish_status(); });
   plan.options.monitor = publisher_.get();
   if (before_publish_)
     plan.options.before_publish = [this, file = plan.case_file](const std::filesystem::path& staged) {
@@ -101,8 +101,9 @@ int RunManager::next_serial() const {
 json RunManager::status_locked() const {
   if (runs_.empty()) return {{"state", "idle"}, {"dropped", hub_.dropped()}};
   const Summary& s = runs_.back();
-  json j = {{"state", s.state},       {"run_id", s.id},          {"case", s.case_name},
-            {"output", "/runs/" + s.id + "/"}, {"message", s.message}, {"dropped", hub_.dropped()}};
+  json j = {{"state", s.state},     {"run_id", s.id},
+            {"case", s.case_name},  {"output", "/runs/" + s.id + "/"},
+            {"message", s.message}, {"dropped", hub_.dropped()}};
   if (publisher_) {
     j["speed"] = publisher_->speed();
     j["stream_rate_hz"] = publisher_->stream_rate_hz();

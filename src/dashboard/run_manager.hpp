@@ -34,7 +34,8 @@ class Busy : public std::runtime_error {
 
 class RunManager {
  public:
-  using BeforePublish = std::function<void(const std::filesystem::path& case_file, const std::filesystem::path& staged)>;
+  using BeforePublish =
+      std::function<void(const std::filesystem::path& case_file, const std::filesystem::path& staged)>;
   RunManager(StreamHub& hub, BeforePublish before_publish);
   ~RunManager();  ///< stops a run in progress (its completed cycles are written) and waits for it
   RunManager(const RunManager&) = delete;

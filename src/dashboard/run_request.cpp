@@ -10,12 +10,12 @@
 
 #include "common/strict_yaml.hpp"
 #include "control/controller_schema.hpp"
+#include "dashboard/live_publisher.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/cli_support.hpp"
 #include "experiment/learned_state.hpp"
 #include "experiment/output_policy.hpp"
 #include "experiment/staging_dir.hpp"
-#include "dashboard/live_publisher.hpp"
 
 namespace armbench::dashboard {
 
@@ -28,10 +28,19 @@ constexpr std::size_t kMaxCaseText = 32 * 1024;
 constexpr std::size_t kMaxParameters = 200;
 
 // The paper's parameters the page shows per joint (section 4, Table 2) and the PID gains.
-const std::vector<std::string> kFormKeys = {
-    "sofc.gamma",  "sofc.varsigma",         "flc.beta_error",       "flc.beta_error_change", "flc.beta_output",
-    "rbfn.mu_initial", "rbfn.eta",          "rbfn.initial_centre",  "rbfn.initial_width",    "rbfn.initial_weight",
-    "pid.kp",      "pid.ki",                "pid.kd"};
+const std::vector<std::string> kFormKeys = {"sofc.gamma",
+                                            "sofc.varsigma",
+                                            "flc.beta_error",
+                                            "flc.beta_error_change",
+                                            "flc.beta_output",
+                                            "rbfn.mu_initial",
+                                            "rbfn.eta",
+                                            "rbfn.initial_centre",
+                                            "rbfn.initial_width",
+                                            "rbfn.initial_weight",
+                                            "pid.kp",
+                                            "pid.ki",
+                                            "pid.kd"};
 
 bool plain_name(const std::string& s) {
   static const std::regex name("[A-Za-z0-9_-]{1,64}");
@@ -172,8 +181,8 @@ double number_in(const json& body, const char* field, double fallback, double lo
   if (!body.contains(field)) return fallback;
   const json& v = body[field];
   if (!v.is_number() || !(v.get<double>() > lo && v.get<double>() <= hi))
-    throw RequestError(field, std::string(field) + " must be a number in (" + std::to_string(lo) + ", " +
-                                  std::to_string(hi) + "]");
+    throw RequestError(
+        field, std::string(field) + " must be a number in (" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v.get<double>();
 }
 
@@ -243,8 +252,8 @@ RunPlan plan_run(const json& body, const ServeDirs& dirs, int serial) {
   plan.options.out = fs::absolute(dirs.runs / plan.id);
   YAML::Emitter out;
   out << root;
-  experiment::write_file_atomically(plan.case_file, "# written by armbench serve for run " + plan.id + "\n" +
-                                                        out.c_str() + "\n");
+  experiment::write_file_atomically(plan.case_file,
+                                    "# written by armbench serve for run " + plan.id + "\n" + out.c_str() + "\n");
   try {
     check_plan(body, dirs, state_from, plan);
   } catch (...) {
@@ -304,7 +313,8 @@ json case_description(const ServeDirs& dirs, const std::string& case_name) {
           {"controllers", controllers},
           {"paper_joints", c.paper_joints},
           {"results_state", has_results},
-          {"text", [&] {
+          {"text",
+           [&] {
              std::ifstream in(file);
              return std::string(std::istreambuf_iterator<char>(in), {});
            }()},

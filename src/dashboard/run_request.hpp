@@ -37,8 +37,7 @@ struct ServeDirs {
 
 class RequestError : public std::runtime_error {
  public:
-  RequestError(std::string field, const std::string& message)
-      : std::runtime_error(message), field_(std::move(field)) {}
+  RequestError(std::string field, const std::string& message) : std::runtime_error(message), field_(std::move(field)) {}
   const std::string& field() const noexcept { return field_; }
 
  private:

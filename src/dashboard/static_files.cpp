@@ -67,17 +67,23 @@ std::optional<fs::path> resolve_static(const fs::path& root, std::string_view ur
 }
 
 std::string_view mime_type(const fs::path& file) {
+  static constexpr std::pair<std::string_view, std::string_view> kTypes[] = {{".html", "text/html; charset=utf-8"},
+                                                                             {".js", "application/javascript"},
+                                                                             {".mjs", "application/javascript"},
+                                                                             {".css", "text/css"},
+                                                                             {".json", "application/json"},
+                                                                             {".csv", "text/plain; charset=utf-8"},
+                                                                             {".txt", "text/plain; charset=utf-8"},
+                                                                             {".yaml", "text/plain; charset=utf-8"},
+                                                                             {".md", "text/plain; charset=utf-8"},
+                                                                             {".png", "image/png"},
+                                                                             {".svg", "image/svg+xml"},
+                                                                             {".urdf", "application/xml"},
+                                                                             {".xml", "application/xml"},
+                                                                             {".mp4", "video/mp4"}};
   const std::string ext = file.extension().string();
-  if (ext == ".html") return "text/html; charset=utf-8";
-  if (ext == ".js" || ext == ".mjs") return "application/javascript";
-  if (ext == ".css") return "text/css";
-  if (ext == ".json") return "application/json";
-  if (ext == ".csv" || ext == ".txt" || ext == ".yaml" || ext == ".md") return "text/plain; charset=utf-8";
-  if (ext == ".png") return "image/png";
-  if (ext == ".svg") return "image/svg+xml";
-  if (ext == ".urdf" || ext == ".xml") return "application/xml";
-  if (ext == ".stl") return "model/stl";
-  if (ext == ".mp4") return "video/mp4";
+  for (const auto& [e, type] : kTypes)
+    if (ext == e) return type;
   return "application/octet-stream";
 }
 

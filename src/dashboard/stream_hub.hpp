@@ -21,13 +21,15 @@ namespace armbench::dashboard {
 class StreamClient {
  public:
   virtual ~StreamClient() = default;
-  virtual void deliver(Channel channel, std::uint64_t timestamp_ns, const std::shared_ptr<const std::string>& payload) = 0;
+  virtual void deliver(Channel channel, std::uint64_t timestamp_ns,
+                       const std::shared_ptr<const std::string>& payload) = 0;
 };
 
 class StreamHub {
  public:
   /// `queue_limit`: messages a client may have waiting; `client_limit`: clients at once.
-  StreamHub(std::size_t queue_limit, std::size_t client_limit) : queue_limit_(queue_limit), client_limit_(client_limit) {}
+  StreamHub(std::size_t queue_limit, std::size_t client_limit)
+      : queue_limit_(queue_limit), client_limit_(client_limit) {}
 
   /// False when client_limit clients are connected already.
   bool add(const std::shared_ptr<StreamClient>& client);

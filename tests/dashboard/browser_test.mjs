@@ -78,8 +78,9 @@ try {
     return sum2 / n - (sum / n) ** 2;
   });
   check(variance > 50, `the 3D canvas is not blank: luminance variance ${variance.toFixed(1)}`);
+  await page.waitForFunction(() => window.armbench.plots.progress > 0.85, { timeout: 60000 });  // a cycle nearly drawn
   const shot = process.env.ARMBENCH_UPDATE_SCREENSHOT === "1" ? join(sourceDir, "docs", "dashboard.png") : join(scratch, "dashboard.png");
-  await page.screenshot({ path: shot });
+  await page.screenshot({ path: shot, fullPage: true });
   console.log(`screenshot: ${shot}`);
 
   // Stop mid-run: the completed cycles, as armbench run writes them.

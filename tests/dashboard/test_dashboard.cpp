@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../experiment/test_support.hpp"
 #include "dashboard/foxglove_channels.hpp"
 #include "dashboard/run_request.hpp"
 #include "dashboard/static_files.hpp"
 #include "experiment/case_config.hpp"
-#include "../experiment/test_support.hpp"
 
 namespace armbench::dashboard {
 namespace {

@@ -6,10 +6,10 @@
 #include <atomic>
 #include <nlohmann/json.hpp>
 
+#include "../experiment/test_support.hpp"
 #include "experiment/case_runner.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/output_policy.hpp"
-#include "../experiment/test_support.hpp"
 
 namespace armbench::experiment {
 namespace {
@@ -66,8 +66,8 @@ TEST(RunMonitor, WatchingChangesNoNumberAndSeesEverySample) {
   EXPECT_FALSE(r.stopped_early);
   EXPECT_EQ(read_text(dir / "plain/metrics.csv"), read_text(dir / "watched/metrics.csv"));
   EXPECT_EQ(read_text(dir / "plain/learned_sfrbfnc.txt"), read_text(dir / "watched/learned_sfrbfnc.txt"));
-  EXPECT_EQ(m.cycles_, 4u);                     // 2 controllers x 2 cycles
-  EXPECT_EQ(m.samples_, 4u * m.per_cycle_);     // every sample of every cycle
+  EXPECT_EQ(m.cycles_, 4u);                  // 2 controllers x 2 cycles
+  EXPECT_EQ(m.samples_, 4u * m.per_cycle_);  // every sample of every cycle
   EXPECT_FALSE(nlohmann::json::parse(read_text(dir / "watched/manifest.json")).contains("stopped_early"));
 }
 

@@ -23,6 +23,7 @@ export class JointPlots {
     this.voltageOf = null;
     this.charts = [];
     this.coverage = {}; // plot name -> {min t, max t, points} of the samples received (the browser test reads it)
+    this.progress = 0;  // how far the shown controller is through its cycle, 0..1
     this.dirty = false;
     // Redrawn at most every 250 ms: the stream comes at up to 200 messages/s per controller.
     setInterval(() => { if (this.dirty) this.redraw(); }, 250);
@@ -84,6 +85,7 @@ export class JointPlots {
   onVoltage(msg) {
     if (msg.controller !== this.voltageOf || this.charts.length === 0) return;
     this.ensureLength(msg.samples);
+    this.progress = msg.k / (msg.samples - 1);
     for (let j = 0; j < PAPER_JOINTS; ++j) {
       const d = this.charts[j].vData;
       d[1][msg.k] = msg.fuzzy[j]; d[2][msg.k] = msg.network[j]; d[3][msg.k] = msg.total[j];
