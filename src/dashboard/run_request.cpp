@@ -15,6 +15,7 @@
 #include "experiment/cli_support.hpp"
 #include "experiment/learned_state.hpp"
 #include "experiment/output_policy.hpp"
+#include "experiment/overrides.hpp"
 #include "experiment/staging_dir.hpp"
 
 namespace armbench::dashboard {
@@ -96,17 +97,19 @@ YAML::Node checked_parameter(const std::string& key, const json& value) {
   throw RequestError(key, key + ": expected a number, true/false, a name or a list of numbers");
 }
 
-void apply_parameters(const json& parameters, YAML::Node& root) {
+// The form's parameters as --set overrides of the case-wide block (experiment/overrides.hpp):
+// "parameters.sofc.gamma=[0.5, 0.6, ...]", applied and checked by the case reader, and recorded in
+// the run's manifest ("overrides") and argv (--set) like a command-line run's.
+experiment::Overrides parameter_overrides(const json& parameters) {
   if (!parameters.is_object()) throw RequestError("parameters", "parameters must be an object of schema keys");
   if (parameters.size() > kMaxParameters) throw RequestError("parameters", "too many parameters");
+  experiment::Overrides overrides;
   for (const auto& [key, value] : parameters.items()) {
-    YAML::Node leaf = checked_parameter(key, value);
-    const std::size_t dot = key.find('.');
-    if (dot == std::string::npos)
-      root["parameters"][key] = leaf;
-    else
-      root["parameters"][key.substr(0, dot)][key.substr(dot + 1)] = leaf;
+    YAML::Emitter text;
+    text << YAML::Flow << checked_parameter(key, value);
+    overrides.push_back({"parameters." + key, text.c_str()});
   }
+  return overrides;
 }
 
 YAML::Node case_document(const json& body, const fs::path& case_file) {
@@ -189,7 +192,7 @@ double number_in(const json& body, const char* field, double fallback, double lo
 // What plan_run checks once the derived case file exists; RequestError on the first problem.
 void check_plan(const json& body, const ServeDirs& dirs, const std::string& state_from, RunPlan& plan) {
   try {
-    const experiment::CaseConfig cfg = experiment::load_case(plan.case_file);
+    const experiment::CaseConfig cfg = experiment::load_case(plan.case_file, plan.options.overrides);
     experiment::validate_case_inputs(cfg);
     plan.case_name = cfg.name;
     plan.sample_period_s = cfg.sample_period();
@@ -229,6 +232,7 @@ std::vector<std::string> equivalent_argv(const RunPlan& plan) {
   if (plan.options.cycles) argv.insert(argv.end(), {"--cycles", std::to_string(*plan.options.cycles)});
   if (plan.options.initial_state_dir)
     argv.insert(argv.end(), {"--initial-state", plan.options.initial_state_dir->string()});
+  for (const std::string& o : experiment::override_texts(plan.options.overrides)) argv.insert(argv.end(), {"--set", o});
   return argv;
 }
 
@@ -243,7 +247,7 @@ RunPlan plan_run(const json& body, const ServeDirs& dirs, int serial) {
   plan.speed = number_in(body, "speed", 1.0, 0.0, kMaxSpeed);
   YAML::Node root = case_document(body, case_file);
   const std::string state_from = rebase(root, fs::absolute(case_file).parent_path());
-  if (body.contains("parameters")) apply_parameters(body["parameters"], root);
+  if (body.contains("parameters")) plan.options.overrides = parameter_overrides(body["parameters"]);
   std::error_code ec;
   fs::create_directories(dirs.runs, ec);
   if (ec) throw RequestError("", "cannot create the runs directory " + dirs.runs.string() + ": " + ec.message());

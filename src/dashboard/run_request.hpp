@@ -13,13 +13,14 @@
 //    "parameters": {"sofc.gamma": [0.7, 0.7, 0.7, 0.7, 0.7], "rbfn.eta": 10, ...}}
 //          parameters are keys of the controller schema (docs/parameters.md), whole values (a
 //          number, true/false, a choice name or a list), case-wide (every controller).
-// Work   : each parameter is checked by the schema (the same bounds as the files); then the case
-//          with the parameters is written to <runs_dir>/<id>.case.yaml (model paths made
-//          absolute, initial_state_from replaced by the choice above) and read back by the case
-//          reader and validate_case_inputs (everything `armbench run` checks before its first
-//          step), and the --out policy is applied to <runs_dir>/<id>.
+// Work   : each parameter is checked by the schema (the same bounds as the files) and becomes an
+//          override "parameters.<key>=<value>" (experiment/overrides.hpp, `armbench run --set`);
+//          the case (or its edited text) is written to <runs_dir>/<id>.case.yaml (model paths
+//          made absolute, initial_state_from replaced by the choice above) and read back with the
+//          overrides by the case reader and validate_case_inputs (everything `armbench run`
+//          checks before its first step), and the --out policy is applied to <runs_dir>/<id>.
 // Output : a RunPlan, or RequestError naming the field and the problem (the derived case file is
-//          then removed: nothing is left behind). `armbench run <id>.case.yaml --out <id> ...`
+//          then removed: nothing is left behind). `armbench run <id>.case.yaml --out <id> --set ...`
 //          (the manifest's argv) repeats the run.
 #include <filesystem>
 #include <stdexcept>

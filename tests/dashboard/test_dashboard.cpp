@@ -3,6 +3,8 @@
 // message for a bad value, nothing written, unknown fields refused).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "../experiment/test_support.hpp"
@@ -133,12 +135,14 @@ TEST(RunRequest, AValidRequestWritesACaseFileThatArmbenchRunReadsBack) {
   EXPECT_EQ(plan.speed, 10.0);
   EXPECT_EQ(plan.options.cycles, 2);
   EXPECT_FALSE(plan.options.initial_state_dir);
-  const experiment::CaseConfig cfg = experiment::load_case(plan.case_file);
+  const experiment::CaseConfig cfg = experiment::load_case(plan.case_file, plan.options.overrides);
   const auto& c = cfg.find("sfrbfnc")->config;
   EXPECT_EQ(c.sofc.gamma, (std::vector<double>{0.5, 0.6, 0.7, 0.8, 0.9}));
   EXPECT_EQ(c.rbfn.eta, 5.0);
   EXPECT_TRUE(cfg.initial_state_from.empty());
-  EXPECT_EQ(plan.options.argv[1], "run");  // the manifest's argv repeats it with armbench run
+  EXPECT_EQ(plan.options.argv[1], "run");  // the manifest's argv repeats it with armbench run --set
+  EXPECT_NE(std::find(plan.options.argv.begin(), plan.options.argv.end(), "parameters.rbfn.eta=5"),
+            plan.options.argv.end());
   // The next request gets the next free id.
   EXPECT_EQ(plan_run({{"case", "case2"}}, dirs(runs), 1).id, "case2-0002");
 }
