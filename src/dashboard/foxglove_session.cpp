@@ -149,7 +149,9 @@ void FoxgloveSession::deliver(Channel channel, std::uint64_t timestamp_ns,
     if (it == subscription_of_channel_.end()) return;
     f.subscription = it->second;
   }
-  enqueue(std::move(f), true);
+  // Only the live samples may be dropped: a run's status and its cycles' metrics are few and
+  // must arrive (the page's buttons follow the status).
+  enqueue(std::move(f), channel != Channel::run_status && channel != Channel::cycle_metrics);
 }
 
 void FoxgloveSession::enqueue(Frame frame, bool droppable) {

@@ -10,7 +10,7 @@
 //          (error) and the connection stays up. Data goes out as binary Message Data frames of
 //          the subscribed channels only.
 // Threads: deliver() is called from the run's threads; it queues under a mutex (bounded by the
-//          hub's queue_limit, beyond it the message is dropped and counted) and posts one flush to
+//          hub's queue_limit, beyond it a live sample is dropped and counted) and posts one flush to
 //          the socket's executor, where every read and write happens.
 #include <array>
 #include <cstdint>

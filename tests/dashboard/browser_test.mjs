@@ -78,12 +78,17 @@ try {
     return sum2 / n - (sum / n) ** 2;
   });
   check(variance > 50, `the 3D canvas is not blank: luminance variance ${variance.toFixed(1)}`);
-  await page.waitForFunction(() => window.armbench.plots.progress > 0.85, { timeout: 60000 });  // a cycle nearly drawn
+  // Pause near the end of a cycle (the plots then hold it), take the screenshot, then stop.
+  await page.waitForFunction(() => window.armbench.plots.progress > 0.85, { timeout: 60000 });
+  await page.click("#pause");
+  await page.waitForFunction(() => window.armbench.status.state === "paused", { timeout: 60000 });
+  check(await page.$eval("#pause", (b) => b.textContent === "Resume"), "paused from the page");
+  await sleep(600);  // the last redraw
   const shot = process.env.ARMBENCH_UPDATE_SCREENSHOT === "1" ? join(sourceDir, "docs", "dashboard.png") : join(scratch, "dashboard.png");
   await page.screenshot({ path: shot, fullPage: true });
   console.log(`screenshot: ${shot}`);
 
-  // Stop mid-run: the completed cycles, as armbench run writes them.
+  // Stop mid-run (from the pause): the completed cycles, as armbench run writes them.
   await page.click("#stop");
   await page.waitForFunction(() => ["stopped", "finished", "failed"].includes(window.armbench.status.state), { timeout: 60000 });
   const end = await page.evaluate(() => window.armbench.status);

@@ -9,7 +9,7 @@ export class MetricsTable {
   onMetrics(msg) { this.rows.push(msg); this.draw(); }
   draw() {
     const head = `<tr><th>controller</th><th>cycle</th>${PAPER.map((j) => `<th>${j} RMS</th><th>${j} max</th>`).join("")}</tr>`;
-    const body = this.rows.map((m) => {
+    const body = this.rows.slice(-12).map((m) => {  // the latest cycles
       const by = Object.fromEntries(m.rows.map((r) => [r.channel, r]));
       return `<tr><td>${m.controller}</td><td>${m.cycle}</td>${PAPER.map((j) =>
         by[j] ? `<td>${by[j].rms_error.toFixed(3)}</td><td>${by[j].max_abs_error.toFixed(3)}</td>` : "<td></td><td></td>").join("")}</tr>`;
