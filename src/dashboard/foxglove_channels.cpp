@@ -69,6 +69,7 @@ json status_schema() {
            {{"state", {{"enum", {"idle", "running", "paused", "finished", "stopped", "failed"}}}},
             {"run_id", {{"type", "string"}}},
             {"case", {{"type", "string"}}},
+            {"controllers", {{"type", "array"}, {"items", {{"type", "string"}}}}},
             {"speed", {{"type", "number"}, {"description", "simulated s per wall s requested"}}},
             {"stream_rate_hz", {{"type", "number"}, {"description", "live messages per s per controller"}}},
             {"simulated_s", {{"type", "number"}}},

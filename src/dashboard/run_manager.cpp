@@ -18,9 +18,16 @@ RunManager::~RunManager() {
 }
 
 void RunManager::start(RunPlan plan) {
+  std::thread previous;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (running_) throw Busy("a run is in progress (" + runs_.back().id + "); stop it first");
+    previous = std::move(thread_);
+  }
+  // The previous run has finished; its thread may still be publishing its last status, which
+  // takes the lock: joined without holding it. Runs are started from the server's one thread only.
+  if (previous.joinable()) previous.join();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (running_) throw Busy("a run is in progress (" + runs_.back().id + "); stop it first");
-  if (thread_.joinable()) thread_.join();  // the previous run has finished
   const auto epoch_ns = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
           .count());
@@ -36,7 +43,7 @@ void RunManager::start(RunPlan plan) {
   s.case_name = plan.case_name;
   s.state = "running";
   s.out = plan.options.out;
-  s.controllers = plan.options.controllers;
+  s.controllers = plan.controllers;
   runs_.push_back(std::move(s));
   running_ = true;
   ++serial_;
@@ -103,7 +110,7 @@ json RunManager::status_locked() const {
   const Summary& s = runs_.back();
   json j = {{"state", s.state},     {"run_id", s.id},
             {"case", s.case_name},  {"output", "/runs/" + s.id + "/"},
-            {"message", s.message}, {"dropped", hub_.dropped()}};
+            {"message", s.message}, {"dropped", hub_.dropped()}, {"controllers", s.controllers}};
   if (publisher_) {
     j["speed"] = publisher_->speed();
     j["stream_rate_hz"] = publisher_->stream_rate_hz();

@@ -41,7 +41,7 @@ class RunManager {
   RunManager(const RunManager&) = delete;
   RunManager& operator=(const RunManager&) = delete;
 
-  void start(RunPlan plan);
+  void start(RunPlan plan);  ///< from one thread (the server's)
   bool pause(bool paused);  ///< false when nothing runs
   bool set_speed(double speed);
   bool stop();

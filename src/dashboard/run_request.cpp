@@ -212,6 +212,7 @@ void check_plan(const json& body, const ServeDirs& dirs, const std::string& stat
     }() : o.controllers;
     if (o.initial_state_dir)
       for (const std::string& n : names) experiment::initial_state_file(cfg, *o.initial_state_dir, n);
+    plan.controllers = names;
     o.jobs = static_cast<int>(std::min<std::size_t>(names.size(), 8));  // side by side, each paced
     experiment::check_output_target(o.out, experiment::OutputKind::run, false,
                                     experiment::case_input_paths(cfg, o.initial_state_dir));

@@ -12,15 +12,15 @@ gtest_discover_tests(test_dashboard WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR
 
 find_program(ARMBENCH_CHROMIUM NAMES chromium chromium-browser)
 if(ARMBENCH_HAVE_WEB)
-  set(_web_env "NODE_PATH=${PROJECT_SOURCE_DIR}/web/node_modules")
   add_test(NAME dashboard.protocol
            COMMAND ${ARMBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/protocol_test.mjs $<TARGET_FILE:armbench>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_protocol)
-  set_tests_properties(dashboard.protocol PROPERTIES LABELS "dashboard" TIMEOUT 300 ENVIRONMENT "${_web_env}")
+  # RUN_SERIAL: it compares achieved speeds side by side, which other tests' CPU load would blur.
+  set_tests_properties(dashboard.protocol PROPERTIES LABELS "dashboard" TIMEOUT 300 RUN_SERIAL TRUE)
   if(ARMBENCH_CHROMIUM)
     add_test(NAME dashboard.browser
              COMMAND ${ARMBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs $<TARGET_FILE:armbench>
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_browser ${ARMBENCH_CHROMIUM})
-    set_tests_properties(dashboard.browser PROPERTIES LABELS "dashboard" TIMEOUT 300 ENVIRONMENT "${_web_env}")
+    set_tests_properties(dashboard.browser PROPERTIES LABELS "dashboard" TIMEOUT 300)
   endif()
 endif()

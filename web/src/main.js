@@ -51,11 +51,17 @@ async function start() {
   const controllers = body.controllers.length ? body.controllers : form.description.controllers;
   const r = await api("/api/run", body);
   if (!r.ok) return form.showError(r.json.field ?? "", r.json.error);
+  shownRun = r.json.run_id;
   startViews(controllers);
 }
 
+let shownRun = null;
+
 function showStatus(s) {
   status = s;
+  // A run started elsewhere (another page, curl): show it from where it is.
+  if ((s.state === "running" || s.state === "paused") && s.run_id !== shownRun && s.controllers) startViews(s.controllers);
+  if (s.run_id) shownRun = s.run_id;
   const rate = s.wall_s > 0 ? ` (${(s.simulated_s / s.wall_s).toFixed(1)}x achieved)` : "";
   $("run-status").textContent = `${s.state}${s.run_id ? " " + s.run_id : ""}${s.speed ? `, ${s.speed}x requested${rate}` : ""}` +
     `${s.dropped ? `, ${s.dropped} messages dropped` : ""}`;
