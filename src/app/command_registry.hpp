@@ -40,6 +40,7 @@ std::function<int()> add_render_command(CLI::App& root);  ///< only in a build w
 std::function<int()> add_reproduce_command(CLI::App& root);
 std::function<int()> add_run_command(CLI::App& root);
 std::function<int()> add_serve_command(CLI::App& root);
+std::function<int()> add_sweep_command(CLI::App& root);
 
 /// Every subcommand of the program, in the order `armbench --help` lists them.
 std::vector<CommandEntry> all_commands();

@@ -132,43 +132,27 @@ void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) 
   }
 }
 
-std::string learned_state_text(const control::Controller& c) {
-  std::ostringstream state;
-  c.save_learned_state(state);
-  return state.str();
-}
-
-// One job: every cycle of one controller, its learned state carried across cycles and saved after
-// the reported cycle and (long runs) after the last. Exceptions are kept for the caller.
+// One job: run_controller_cycles with the case's initial state and progress lines. Exceptions are
+// kept for the caller.
 void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, RunMonitor* monitor,
              Job& job) {
   try {
     const ControllerRun& run = *job.run;
-    plant::RobotPlant plant(p.robot, p.actuators, popt);
-    std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
-    if (job.initial_state) load_initial_state(*controller, p.cfg, *job.initial_state);
-    RecordObserver live;
-    if (monitor) {
-      job.learned_last = learned_state_text(*controller);
-      live = [monitor, n = p.ref.size()](const CycleRecord& rec) { return monitor->on_sample(rec, n); };
-    }
-    const int total = run.total_cycles();
-    for (int c = 1; c <= total; ++c) {
-      CycleRecord rec = run_cycle(plant, *controller, p.ref, run.name, c, {}, live);
-      if (rec.size() < p.ref.size()) {  // stopped by the monitor: the cycle in progress is dropped
-        job.stopped = true;
-        return;
-      }
-      job.cycles.push_back(std::move(rec));
-      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
-                    ": RMS " + rms_summary(p.cfg.name, job.cycles.back()));
-      if (c == run.cycles) job.learned_reported = learned_state_text(*controller);
-      if (c == total && total != run.cycles) job.learned_final = learned_state_text(*controller);
-      if (monitor) {
-        job.learned_last = learned_state_text(*controller);
-        monitor->on_cycle(job.cycles.back(), compute_metrics(p.cfg.name, job.cycles.back()));
-      }
-    }
+    std::function<void(control::Controller&)> load;
+    if (job.initial_state) load = [&](control::Controller& c) { load_initial_state(c, p.cfg, *job.initial_state); };
+    ControllerCycles out = run_controller_cycles(
+        p.robot, p.actuators, popt, p.ref, run, load,
+        [&](const CycleRecord& r) {
+          progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(r.cycle) + "/" +
+                        std::to_string(run.total_cycles()) + ": RMS " + rms_summary(p.cfg.name, r));
+          if (monitor) monitor->on_cycle(r, compute_metrics(p.cfg.name, r));
+        },
+        monitor);
+    job.cycles = std::move(out.cycles);
+    job.learned_reported = std::move(out.learned_reported);
+    job.learned_final = std::move(out.learned_final);
+    job.learned_last = std::move(out.learned_last);
+    job.stopped = out.stopped;
   } catch (...) {
     job.error = std::current_exception();
   }
@@ -251,6 +235,44 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
 }
 
 }  // namespace
+
+namespace {
+std::string learned_state_text(const control::Controller& c) {
+  std::ostringstream state;
+  c.save_learned_state(state);
+  return state.str();
+}
+}  // namespace
+
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& popt, const ReferenceTable& ref,
+                                       const ControllerRun& run, const std::function<void(control::Controller&)>& load_state,
+                                       const std::function<void(const CycleRecord&)>& after_cycle,
+                                       RunMonitor* monitor) {
+  ControllerCycles out;
+  plant::RobotPlant plant(robot, actuators, popt);
+  std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
+  if (load_state) load_state(*controller);
+  RecordObserver live;
+  if (monitor) {
+    out.learned_last = learned_state_text(*controller);
+    live = [monitor, n = ref.size()](const CycleRecord& rec) { return monitor->on_sample(rec, n); };
+  }
+  const int total = run.total_cycles();
+  for (int c = 1; c <= total; ++c) {
+    CycleRecord rec = run_cycle(plant, *controller, ref, run.name, c, {}, live);
+    if (rec.size() < ref.size()) {  // stopped by the monitor: the cycle in progress is dropped
+      out.stopped = true;
+      break;
+    }
+    out.cycles.push_back(std::move(rec));
+    if (c == run.cycles) out.learned_reported = learned_state_text(*controller);
+    if (c == total && total != run.cycles) out.learned_final = learned_state_text(*controller);
+    if (monitor) out.learned_last = learned_state_text(*controller);
+    if (after_cycle) after_cycle(out.cycles.back());
+  }
+  return out;
+}
 
 void validate_case_inputs(const CaseConfig& cfg) {
   const model::RobotModel robot = model::load_urdf(cfg.urdf.string());

@@ -25,9 +25,12 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/reference.hpp"
 #include "experiment/run_monitor.hpp"
+#include "plant/plant_options.hpp"
 
 namespace armbench::experiment {
 
@@ -63,6 +66,24 @@ struct CaseResult {
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+/// What one job of run_case does, for other runners (sweeps): every cycle of `run` (total_cycles())
+/// in sequence on its own plant, the learned state carried across cycles; `load_state` (when set)
+/// loads the initial learned state into the new controller; `after_cycle` sees each record;
+/// `monitor` (run_monitor.hpp) sees every sample and may stop the cycles.
+struct ControllerCycles {
+  std::vector<CycleRecord> cycles;
+  std::string learned_reported;  ///< after cycle run.cycles (what later cases load)
+  std::string learned_final;     ///< after the last cycle, when a long run went beyond run.cycles
+  std::string learned_last;      ///< with a monitor: after the last completed cycle (or the initial state)
+  bool stopped = false;          ///< the monitor stopped it (the cycle in progress is not in `cycles`)
+};
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& plant_options, const ReferenceTable& ref,
+                                       const ControllerRun& run,
+                                       const std::function<void(control::Controller&)>& load_state = {},
+                                       const std::function<void(const CycleRecord&)>& after_cycle = {},
+                                       RunMonitor* monitor = nullptr);
 
 /// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
 /// actuator files, the reference trajectory (reachability, joint limits), the construction of
