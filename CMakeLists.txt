@@ -40,7 +40,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment export identify sweep render app)
+foreach(layer common control kinematics trajectory model plant experiment export identify sweep render dashboard app)
   add_subdirectory(src/${layer})
 endforeach()
 
@@ -51,6 +51,9 @@ include(cmake/armbench_package.cmake)
 if(ARMBENCH_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+add_subdirectory(web)  # the dashboard page of `armbench serve`
+
 if(ARMBENCH_BUILD_HW)
   add_subdirectory(hw)
 endif()

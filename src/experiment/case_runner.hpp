@@ -13,6 +13,10 @@
 //          the reported cycle: the paper's count; what later cases load) and, for long runs,
 //          learned_<controller>_final.txt, manifest.json. Written to a temporary sibling and
 //          renamed on success: a failed run leaves no half-written <out>.
+// Live   : with RunOptions::monitor (run_monitor.hpp) every sample and cycle is shown to it as it
+//          is made, and it may stop the run: then the completed cycles are written as above,
+//          learned_<controller>.txt holds the state after the last completed cycle (or the initial
+//          state), and manifest.json says "stopped_early": true with "completed_cycles".
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -25,6 +29,7 @@
 #include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/run_monitor.hpp"
 #include "plant/plant_options.hpp"
 
 namespace armbench::experiment {
@@ -46,6 +51,8 @@ struct RunOptions {
   /// Called with the staged directory, every number written, just before it is published (the
   /// renderings of `armbench run`).
   std::function<void(const std::filesystem::path& staged_dir)> before_publish;
+  /// Sees every sample and cycle while the run goes on, and may stop it (run_monitor.hpp).
+  RunMonitor* monitor = nullptr;
 };
 
 struct CaseResult {
@@ -55,23 +62,28 @@ struct CaseResult {
   std::map<std::string, int> reported_cycles;
   double wall_time_s = 0.0;
   double simulated_time_s = 0.0;
+  bool stopped_early = false;  ///< the monitor stopped the run (only completed cycles are written)
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
 
 /// What one job of run_case does, for other runners (sweeps): every cycle of `run` (total_cycles())
 /// in sequence on its own plant, the learned state carried across cycles; `load_state` (when set)
-/// loads the initial learned state into the new controller; `after_cycle` sees each record.
+/// loads the initial learned state into the new controller; `after_cycle` sees each record;
+/// `monitor` (run_monitor.hpp) sees every sample and may stop the cycles.
 struct ControllerCycles {
   std::vector<CycleRecord> cycles;
   std::string learned_reported;  ///< after cycle run.cycles (what later cases load)
   std::string learned_final;     ///< after the last cycle, when a long run went beyond run.cycles
+  std::string learned_last;      ///< with a monitor: after the last completed cycle (or the initial state)
+  bool stopped = false;          ///< the monitor stopped it (the cycle in progress is not in `cycles`)
 };
 ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
                                        const plant::PlantOptions& plant_options, const ReferenceTable& ref,
                                        const ControllerRun& run,
                                        const std::function<void(control::Controller&)>& load_state = {},
-                                       const std::function<void(const CycleRecord&)>& after_cycle = {});
+                                       const std::function<void(const CycleRecord&)>& after_cycle = {},
+                                       RunMonitor* monitor = nullptr);
 
 /// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
 /// actuator files, the reference trajectory (reachability, joint limits), the construction of
