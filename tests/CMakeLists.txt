@@ -2,7 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One folder per layer, each owning its own CMakeLists.txt (src/common is tested through its users).
-foreach(layer control kinematics trajectory model plant experiment identify render app lint results)
+# ARMBENCH_FAST_TESTS_ONLY (the sanitize preset): only what runs code of the project in seconds is
+# built and registered: the unlabelled unit tests and the labels cli, plant and fuzz. The folders
+# return before their slow part (labels simulation, regression, hil, package); lint (source checks)
+# and results (the committed CSVs) run no project code and are left out.
+set(_test_layers control kinematics trajectory model plant experiment identify render app fuzz)
+if(NOT ARMBENCH_FAST_TESTS_ONLY)
+  list(APPEND _test_layers lint results)
+endif()
+foreach(layer ${_test_layers})
   add_subdirectory(${layer})
 endforeach()
 if(ARMBENCH_BUILD_HW)

@@ -1,9 +1,12 @@
-# The `armbench` program: main.cpp (the list of subcommands) plus one cmd_<name>.cpp per
-# subcommand. Every layer is always built; only the renderer is optional (ARMBENCH_BUILD_RENDER,
-# off in the hw preset), and with it the `render` subcommand and the pictures after run/reproduce.
+# The `armbench` program, two targets:
+#   armbench_cli  the command line (cli_program.cpp: the list of subcommands, parse, dispatch) and
+#                 one cmd_<name>.cpp per subcommand; also linked by the CLI fuzz target (tests/fuzz)
+#   armbench      main.cpp: exceptions to exit codes
+# Every layer is always built; only the renderer is optional (ARMBENCH_BUILD_RENDER, off in the hw
+# preset), and with it the `render` subcommand and the pictures after run/reproduce.
 find_package(CLI11 REQUIRED)
-add_executable(armbench
-  main.cpp
+add_library(armbench_cli STATIC
+  cli_program.cpp
   case_pictures.cpp
   cmd_fk.cpp
   cmd_identify.cpp
@@ -13,17 +16,21 @@ add_executable(armbench
   cmd_readings.cpp
   cmd_reproduce.cpp
   cmd_run.cpp)
-target_include_directories(armbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(armbench PRIVATE
-  CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
-  armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify armbench_warnings)
+target_include_directories(armbench_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(armbench_cli
+  PUBLIC CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
+         armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify
+  PRIVATE armbench_warnings)
 if(ARMBENCH_BUILD_RENDER)
-  target_sources(armbench PRIVATE cmd_render.cpp)
-  target_link_libraries(armbench PRIVATE armbench_render)
+  target_sources(armbench_cli PRIVATE cmd_render.cpp)
+  target_link_libraries(armbench_cli PUBLIC armbench_render)
 endif()
+# `armbench --version` prints the version every manifest records (experiment/provenance.cpp).
+target_compile_definitions(armbench_cli PRIVATE ARMBENCH_VERSION="${PROJECT_VERSION}")
+
+add_executable(armbench main.cpp)
+target_link_libraries(armbench PRIVATE armbench_cli armbench_warnings)
 # Keep the output at build/<preset>/armbench as the README promises.
 set_target_properties(armbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# `armbench --version` prints the version every manifest records (experiment/provenance.cpp).
-target_compile_definitions(armbench PRIVATE ARMBENCH_VERSION="${PROJECT_VERSION}")
 install(TARGETS armbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/man/armbench.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)  # armbench(1)

@@ -1,7 +1,7 @@
 #pragma once
 // The subcommands of the `armbench` program: one file per subcommand (cmd_<name>.cpp, which adds
 // its options to the root CLI::App and returns its action), listed once in all_commands()
-// (main.cpp). `render` is there only in a build with the renderer (ARMBENCH_BUILD_RENDER; the hw
+// (cli_program.cpp). `render` is there only in a build with the renderer (ARMBENCH_BUILD_RENDER; the hw
 // preset builds without it).
 #include <CLI/CLI.hpp>
 
@@ -43,7 +43,7 @@ std::function<int()> add_run_command(CLI::App& root);
 /// Every subcommand of the program, in the order `armbench --help` lists them.
 std::vector<CommandEntry> all_commands();
 
-/// The program's argv exactly as given (set by main before parsing), for the manifests.
+/// The program's argv exactly as given (recorded by CliProgram::parse), for the manifests.
 const std::vector<std::string>& invocation_argv();
 
 }  // namespace armbench::app

@@ -17,7 +17,7 @@ add_test(NAME BadInput.CorpusExitCodesAndMessages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch_bad_input)
 set_tests_properties(BadInput.CorpusExitCodesAndMessages PROPERTIES LABELS "cli" TIMEOUT 300)
-# Every cmd_<name>.cpp of src/app is a subcommand the program lists (main.cpp's all_commands() and
+# Every cmd_<name>.cpp of src/app is a subcommand the program lists (cli_program.cpp's all_commands() and
 # src/app/CMakeLists.txt name each one; a file missing from either would be a dead subcommand).
 # `render` only in a build with the renderer.
 file(GLOB _armbench_command_files RELATIVE ${PROJECT_SOURCE_DIR}/src/app ${PROJECT_SOURCE_DIR}/src/app/cmd_*.cpp)

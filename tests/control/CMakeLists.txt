@@ -25,6 +25,9 @@ target_link_libraries(test_control_alloc PRIVATE armbench_control GTest::gtest G
 gtest_discover_tests(test_control_alloc)
 
 # Diagnostic executable (not a test): the controllers on the Bullet plant.
+if(ARMBENCH_FAST_TESTS_ONLY)
+  return()
+endif()
 add_executable(control_plant_probe control_plant_probe.cpp)
 target_link_libraries(control_plant_probe PRIVATE armbench_control armbench_plant armbench_warnings)
 target_compile_definitions(control_plant_probe PRIVATE ARMBENCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

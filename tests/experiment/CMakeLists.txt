@@ -7,6 +7,9 @@ add_executable(test_experiment test_case_config.cpp test_outputs.cpp test_output
 target_link_libraries(test_experiment PRIVATE armbench_case GTest::gtest_main armbench_warnings)
 target_compile_definitions(test_experiment PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_experiment WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+if(ARMBENCH_FAST_TESTS_ONLY)  # the rest: labels simulation and regression (tests/CMakeLists.txt)
+  return()
+endif()
 
 add_executable(test_experiment_sim test_simulation.cpp test_readings.cpp)
 target_link_libraries(test_experiment_sim PRIVATE armbench_experiment GTest::gtest_main armbench_warnings)

@@ -14,6 +14,11 @@ target_link_libraries(test_hw_units PRIVATE armbench_virtual_card_core armbench_
 target_compile_definitions(test_hw_units PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_hw_units DISCOVERY_TIMEOUT 30)
 
+# The rest: labels hil and package (tests/CMakeLists.txt).
+if(ARMBENCH_FAST_TESTS_ONLY)
+  return()
+endif()
+
 # The process tests run armbench-rt against the virtual card: not when it links the vendor library.
 if(ARMBENCH_PCI8136_LIB)
   return()
