@@ -1,10 +1,11 @@
 #include "experiment/learned_state.hpp"
 
-#include <fstream>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/config_error.hpp"
+#include "common/input_file.hpp"
 #include "experiment/staging_dir.hpp"
 
 namespace armbench::experiment {
@@ -17,12 +18,24 @@ void save_learned_state_file(const control::Controller& c, const std::filesystem
 
 void load_learned_state_file(control::Controller& c, const std::filesystem::path& file, const std::string& case_file,
                              int line, const std::string& field) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(case_file, line, field, file.string(), "learned-state file not found");
+  if (!std::filesystem::exists(file))
+    throw ConfigError(case_file, line, field, file.string(), "learned-state file not found");
+  // A regular file of at most kMaxLearnedStateBytes (a device or FIFO is refused, never read).
+  std::istringstream in(read_input_file(file.string(), kMaxLearnedStateBytes));
   try {
     c.load_learned_state(in);
   } catch (const std::runtime_error& e) {
-    throw ConfigError(case_file, line, field, file.string(), std::string("malformed learned state: ") + e.what());
+    // The reader stops just after the offending token: its line in the learned-state file.
+    in.clear();
+    const auto stop = static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0));
+    const std::string& text = in.str();
+    const int file_line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + std::min(stop, text.size()), '\n'));
+    std::string problem = e.what();
+    if (problem.starts_with("learned state: ")) problem.erase(0, 15);
+    throw ConfigError(file.string(), file_line, "", "",
+                      "malformed learned state: " + problem + " (loaded for " + case_file + ":" + std::to_string(line) +
+                          " field '" + field + "')");
   }
 }
 
@@ -37,7 +50,8 @@ std::optional<std::filesystem::path> initial_state_dir(const CaseConfig& cfg, co
 std::filesystem::path initial_state_file(const CaseConfig& cfg, const std::filesystem::path& dir,
                                          const std::string& controller) {
   const std::filesystem::path file = learned_state_file(dir, controller);
-  if (!std::filesystem::is_regular_file(file))
+  // Only a missing file is reported here; one that is not a regular file is refused by the loader.
+  if (!std::filesystem::exists(file))
     throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),
                       "no learned state for this controller (run the case it comes from first)");
   return file;

@@ -10,14 +10,17 @@ namespace armbench::model {
 namespace {
 
 // One level of the key tree of a joint: leaves (in schema order) and sub-groups (in first-seen order).
+// The name lives in the group itself: a std::pair<std::string, Group> member would need Group
+// complete where it is declared (clang with libstdc++ refuses it; std::vector<Group> is fine).
 struct Group {
+  std::string name;
   std::vector<std::pair<std::string, std::string>> leaves;
-  std::vector<std::pair<std::string, Group>> groups;
-  Group& child(const std::string& name) {
+  std::vector<Group> groups;
+  Group& child(const std::string& child_name) {
     for (auto& g : groups)
-      if (g.first == name) return g.second;
-    groups.emplace_back(name, Group{});
-    return groups.back().second;
+      if (g.name == child_name) return g;
+    groups.push_back(Group{child_name, {}, {}});
+    return groups.back();
   }
 };
 
@@ -32,7 +35,8 @@ void insert(Group& root, const std::string& key, const std::string& value) {
 }
 
 void emit(const Group& g, const std::string& indent, std::string& out) {
-  for (const auto& [name, sub] : g.groups) {
+  for (const Group& sub : g.groups) {
+    const std::string& name = sub.name;
     if (sub.groups.empty()) {
       out += indent + name + ": {";
       for (std::size_t i = 0; i < sub.leaves.size(); ++i)

@@ -8,7 +8,9 @@
 #include <cmath>
 
 #include "common/config_error.hpp"
+#include "control/controller_factory.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/learned_state.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/paper_comparison.hpp"
@@ -22,6 +24,7 @@ namespace armbench::experiment {
 namespace {
 
 using testing::read_text;
+using testing::replace_once;
 using testing::scratch;
 using testing::write_text;
 
@@ -106,8 +109,9 @@ TEST(Timeseries, HeaderAndValues) {
   const std::string header = text.substr(0, text.find('\n'));
   EXPECT_EQ(header.rfind("t_s,J1_ref_mm,J1_meas_mm,J1_err_mm,J1_u_V,J1_u_fuzzy_V,J1_u_net_V,J2_ref_deg", 0), 0u)
       << header;
-  EXPECT_NE(header.find("J6_u_net_V,X_ref_mm,X_meas_mm,X_err_mm,Y_ref_mm,Y_meas_mm,Y_err_mm,Z_ref_mm,Z_meas_mm,Z_err_mm"),
-            std::string::npos);
+  EXPECT_NE(
+      header.find("J6_u_net_V,X_ref_mm,X_meas_mm,X_err_mm,Y_ref_mm,Y_meas_mm,Y_err_mm,Z_ref_mm,Z_meas_mm,Z_err_mm"),
+      std::string::npos);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), 1 + 36 + 9 - 1);
   // Second data row: t = 0.005, J1 ref 10, meas 12, err -2, u 3, fuzzy 2.75, net 0.25.
   const auto l2 = text.find('\n', text.find('\n') + 1) + 1;
@@ -316,6 +320,41 @@ TEST(ResultsReport, SplicePreservesOthersText) {
   EXPECT_NE(b.find("TABLE 2"), std::string::npos);
   EXPECT_NE(b.find("figures here"), std::string::npos);
   EXPECT_NE(b.find("more by the renderer"), std::string::npos);
+}
+
+// A malformed learned-state file is a ConfigError naming the file, the line of the offending value
+// and the case file's field that asked for it (issue 12); nothing is read from a non-regular file.
+TEST(LearnedStateFile, AMalformedFileNamesItselfItsLineAndTheCaseField) {
+  const auto dir = scratch("learned_state_file");
+  control::ControllerConfig cfg;
+  cfg.kind = control::ControllerKind::Sofc;
+  auto c = control::make_controller(cfg);
+  save_learned_state_file(*c, dir / "learned_sofc.txt");
+  std::string text = read_text(dir / "learned_sofc.txt");
+  // Lines: header, name, "joints 2", "6 5", "rule_table_J1 49", then its values from line 6.
+  replace_once(text, "rule_table_J1 49\n0 ", "rule_table_J1 49\n7 ");
+  write_text(dir / "bad.txt", text);
+  try {
+    load_learned_state_file(*c, dir / "bad.txt", "case2.yaml", 12, "initial_state_from");
+    FAIL() << "accepted a consequent of 7 on a universe of +-1";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), (dir / "bad.txt").string());
+    EXPECT_EQ(e.line(), 6);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("section 'rule_table_J1': value 0 = 7 is outside +-1"), std::string::npos) << what;
+    EXPECT_NE(what.find("loaded for case2.yaml:12 field 'initial_state_from'"), std::string::npos) << what;
+  }
+  write_text(dir / "trailing.txt", read_text(dir / "learned_sofc.txt") + "\n\nextra\n");
+  try {
+    load_learned_state_file(*c, dir / "trailing.txt", "case2.yaml", 12, "initial_state_from");
+    FAIL() << "accepted content after 'end'";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 3);
+    EXPECT_NE(std::string(e.what()).find("'extra' after 'end'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_learned_state_file(*c, "/dev/zero", "case2.yaml", 12, "initial_state_from"), ConfigError);
+  EXPECT_THROW(load_learned_state_file(*c, dir / "absent.txt", "case2.yaml", 12, "initial_state_from"), ConfigError);
+  EXPECT_NO_THROW(load_learned_state_file(*c, dir / "learned_sofc.txt", "case2.yaml", 12, "initial_state_from"));
 }
 
 }  // namespace

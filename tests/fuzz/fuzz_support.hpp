@@ -12,6 +12,7 @@
 // (ConfigError naming the file for a configuration file); any other exception escaping a loader
 // (std::bad_alloc, std::out_of_range, a yaml-cpp or urdfdom exception, ...) is a finding: the user
 // would see a bare library message. It aborts, so libFuzzer records the input as a crash.
+#include <unistd.h>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +21,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <unistd.h>
 
 #include "common/config_error.hpp"
 

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const armbench::experiment::ThresholdEntry& e : t.entries) {
     if (!(std::isfinite(e.max_bound) && e.max_bound >= 0.0 && std::isfinite(e.rms_bound) && e.rms_bound >= 0.0))
       armbench::fuzz::finding("an accepted thresholds file with a bound that is negative or not finite");
-    if (e.cycle < 1 || e.cycle > 1000) armbench::fuzz::finding("an accepted thresholds file with a cycle outside 1..1000");
+    if (e.cycle < 1 || e.cycle > 1000)
+      armbench::fuzz::finding("an accepted thresholds file with a cycle outside 1..1000");
   }
   (void)armbench::experiment::format_threshold_table(armbench::experiment::check_thresholds(t, "case1", {}));
   return 0;

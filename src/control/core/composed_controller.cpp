@@ -146,7 +146,7 @@ void ComposedController::compute_errors(std::span<const double> ref, std::span<c
 void ComposedController::run_fuzzy_joints() noexcept {
   for (std::size_t i = 0; i < p_; ++i) {
     const FuzzyStep s = fuzzy_[i].step(learned_.rule_tables[i], scratch_.e[i], scratch_.ec[i], cycle_.u_prev[i]);
-    cycle_.law_part[i] = s.u;  // eqs. 14-16
+    cycle_.law_part[i] = s.u;                                                                // eqs. 14-16
     if (sofc_) sofc_->learn(i, s, cycle_.samples, cycle_.firings, learned_.rule_tables[i]);  // eq. 2
   }
 }
@@ -189,23 +189,25 @@ void ComposedController::last_command_parts(std::span<double> law, std::span<dou
 }
 
 namespace {
-LearnedFileLayout file_layout(const Preset& preset, std::size_t n, std::size_t p, const Compensator* c) {
+LearnedFileLayout file_layout(const Preset& preset, std::size_t n, std::size_t p,
+                              const std::optional<SofcLearning>& sofc, const Compensator* c) {
   LearnedFileLayout l;
   l.controller = preset.name;
   l.joints = n;
   l.fuzzy_joints = p;
   l.rule_tables = preset.learns_rule_tables();
+  if (sofc) l.rule_limit = sofc->consequent_limit();
   if (c) l.network = c->network_layout();
   return l;
 }
 }  // namespace
 
 void ComposedController::save_learned_state(std::ostream& out) const {
-  write_learned_state(out, file_layout(preset_, n_, p_, compensator_.get()), learned_);
+  write_learned_state(out, file_layout(preset_, n_, p_, sofc_, compensator_.get()), learned_);
 }
 
 void ComposedController::load_learned_state(std::istream& in) {
-  LearnedState loaded = read_learned_state(in, file_layout(preset_, n_, p_, compensator_.get()), learned_);
+  LearnedState loaded = read_learned_state(in, file_layout(preset_, n_, p_, sofc_, compensator_.get()), learned_);
   learned_.rule_tables = std::move(loaded.rule_tables);
   if (compensator_) compensator_->restore(loaded.network);
 }

@@ -1,7 +1,9 @@
 #include "control/core/learned_state_file.hpp"
 
+#include <cmath>
 #include <istream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -44,14 +46,21 @@ LearnedState read_learned_state(std::istream& in, const LearnedFileLayout& layou
     throw std::runtime_error("learned state: joints " + std::to_string(sizes[0]) + "/" + std::to_string(sizes[1]) +
                              " differ from this controller's " + std::to_string(layout.joints) + "/" +
                              std::to_string(layout.fuzzy_joints));
+  std::ostringstream limit;
+  limit << "+-" << layout.rule_limit << " (the consequent bound: sofc.consequent_limit, or flc.universe_limit)";
+  const ValueCheck within_limit = [&](std::size_t, double v) {
+    return std::abs(v) <= layout.rule_limit ? std::string() : limit.str();
+  };
   if (layout.rule_tables)
     for (std::size_t i = 0; i < layout.fuzzy_joints; ++i)
-      read_section(in, table_tag(i), std::span<double>(&s.rule_tables[i][0][0], kNumLabels * kNumLabels));
+      read_section(in, table_tag(i), std::span<double>(&s.rule_tables[i][0][0], kNumLabels * kNumLabels), within_limit);
   if (layout.network)
     s.network.mu =
-        read_network_state(in, layout.network->tag, layout.network->sizes,
+        read_network_state(in, *layout.network,
                            std::span<double>(s.network.theta.data(), static_cast<std::size_t>(s.network.theta.size())));
   expect_token(in, "end");
+  if (std::string trailing; in >> trailing)
+    throw std::runtime_error("learned state: '" + trailing.substr(0, 40) + "' after 'end' (nothing may follow it)");
   return s;
 }
 

@@ -9,10 +9,14 @@
 //                                     row = error label NB..PB, column = error-change label
 //   <tag>_sizes 3 / <tag>_mu 1 / <tag>_theta P ...   when the compensator has a network
 //                                     (tag "rbfn" for the SFRBFNC, "coupling" for the HFNC)
-//   end
-// Inputs : a LearnedFileLayout (which sections this controller has) and a LearnedState / stream.
+//   end                               nothing but white space may follow
+// Inputs : a LearnedFileLayout (which sections this controller has, the ranges their values keep)
+//          and a LearnedState / stream.
 // Outputs: the text, or (read) a complete new LearnedState; read throws std::runtime_error
-//          naming the section on malformed text and changes nothing.
+//          naming the section on malformed text and changes nothing. Malformed: a wrong header,
+//          controller, size or count, a value that is not a finite number or outside the range
+//          training keeps it in (a consequent beyond +-rule_limit, mu outside [mu_min, mu_max],
+//          |theta| > kMaxNetworkParameter, an RBF width < min_width), anything after `end`.
 #include <cstddef>
 #include <iosfwd>
 #include <optional>
@@ -27,6 +31,7 @@ struct LearnedFileLayout {
   std::size_t joints = 0;        ///< N
   std::size_t fuzzy_joints = 0;  ///< P
   bool rule_tables = false;      ///< the rule tables are learned (SOFC)
+  double rule_limit = 0.0;       ///< |consequent| bound of learned tables (SofcLearning::consequent_limit)
   std::optional<NetworkLayout> network;
 };
 

@@ -4,10 +4,19 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace armbench::control {
+namespace {
+// "[lo, hi] (why)" with the numbers as a stream prints them (1e-06, 1e+06).
+std::string range_text(double lo, double hi, std::string_view why) {
+  std::ostringstream s;
+  s << '[' << lo << ", " << hi << "] (" << why << ')';
+  return s.str();
+}
+}  // namespace
 
 void write_section(std::ostream& out, std::string_view tag, std::span<const double> values) {
   const auto old_precision = out.precision(std::numeric_limits<double>::max_digits10);
@@ -17,7 +26,7 @@ void write_section(std::ostream& out, std::string_view tag, std::span<const doub
   out.precision(old_precision);
 }
 
-void read_section(std::istream& in, std::string_view tag, std::span<double> values) {
+void read_section(std::istream& in, std::string_view tag, std::span<double> values, const ValueCheck& check) {
   expect_token(in, tag);
   std::size_t count = 0;
   if (!(in >> count)) throw std::runtime_error("learned state: section '" + std::string(tag) + "': missing count");
@@ -38,7 +47,12 @@ void read_section(std::istream& in, std::string_view tag, std::span<double> valu
     }
     if (used != word.size() || !std::isfinite(v))
       throw std::runtime_error("learned state: section '" + std::string(tag) + "': value " + std::to_string(i) +
-                               " is not a finite number: '" + word + "'");
+                               " is not a finite number: '" + word.substr(0, 40) + "'");
+    if (check) {
+      if (const std::string range = check(i, v); !range.empty())
+        throw std::runtime_error("learned state: section '" + std::string(tag) + "': value " + std::to_string(i) +
+                                 " = " + word.substr(0, 40) + " is outside " + range);
+    }
     values[i] = v;
   }
 }
@@ -63,9 +77,9 @@ void write_network_state(std::ostream& out, std::string_view prefix, const std::
   write_section(out, p + "_theta", theta);
 }
 
-double read_network_state(std::istream& in, std::string_view prefix, const std::array<std::size_t, 3>& sizes,
-                          std::span<double> theta) {
-  const std::string p(prefix);
+double read_network_state(std::istream& in, const NetworkLayout& layout, std::span<double> theta) {
+  const std::string p(layout.tag);
+  const std::array<std::size_t, 3>& sizes = layout.sizes;
   double found[3];
   read_section(in, p + "_sizes", found);
   if (found[0] != static_cast<double>(sizes[0]) || found[1] != static_cast<double>(sizes[1]) ||
@@ -75,9 +89,17 @@ double read_network_state(std::istream& in, std::string_view prefix, const std::
                              " differ from this network's " + std::to_string(sizes[0]) + "-" +
                              std::to_string(sizes[1]) + "-" + std::to_string(sizes[2]));
   double mu[1];
-  read_section(in, p + "_mu", mu);
-  if (!(mu[0] > 0.0)) throw std::runtime_error("learned state: " + p + "_mu must be positive");
-  read_section(in, p + "_theta", theta);
+  const std::string mu_range = range_text(layout.mu_min, layout.mu_max, "the LM damping bounds");
+  read_section(in, p + "_mu", mu, [&](std::size_t, double v) {
+    return layout.mu_min <= v && v <= layout.mu_max ? std::string() : mu_range;
+  });
+  const std::string width_range = range_text(layout.min_width, kMaxNetworkParameter, "an RBF width, rbfn.min_width");
+  const std::string theta_range = range_text(-kMaxNetworkParameter, kMaxNetworkParameter, "kMaxNetworkParameter");
+  read_section(in, p + "_theta", theta, [&](std::size_t i, double v) {
+    if (i >= layout.width_begin)
+      return v >= layout.min_width && v <= kMaxNetworkParameter ? std::string() : width_range;
+    return std::abs(v) <= kMaxNetworkParameter ? std::string() : theta_range;
+  });
   return mu[0];
 }
 

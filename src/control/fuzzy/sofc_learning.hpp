@@ -37,6 +37,8 @@ class SofcLearning {
 
   /// Entries of the firing history ring a cycle needs: d + 1 samples of every joint.
   std::size_t history_size() const noexcept { return (delay_ + 1) * gains_.size(); }
+  /// The bound every learned consequent is kept within: |u^l| <= consequent_limit().
+  double consequent_limit() const noexcept { return consequent_limit_; }
 
   void learn(std::size_t joint, const FuzzyStep& step, std::size_t sample, std::span<RuleFiring> history,
              RuleTable& table) const noexcept;

@@ -31,7 +31,9 @@ class CouplingNetwork {
 
   std::size_t num_outputs() const noexcept { return n_; }
   std::size_t num_parameters() const noexcept { return static_cast<std::size_t>(learned_.theta.size()); }
-  NetworkLayout layout() const noexcept { return {"coupling", {m_, H_, n_}}; }
+  NetworkLayout layout() const noexcept {
+    return {"coupling", {m_, H_, n_}, params_.mu_min, params_.mu_max, num_parameters(), 0.0};
+  }
   void reset_parameters() noexcept;  ///< deterministic initial weights from params.seed
 
   std::span<const double> evaluate(std::span<const double> x) noexcept;

@@ -22,10 +22,19 @@ struct NetworkState {
 };
 
 /// The structure a NetworkState belongs to: section prefix of the learned-state file ("rbfn",
-/// "coupling") and (inputs, hidden, outputs).
+/// "coupling") and (inputs, hidden, outputs); and the ranges its values keep in training, which a
+/// learned-state file is checked against (core/learned_state_file.hpp).
 struct NetworkLayout {
   std::string_view tag;
   std::array<std::size_t, 3> sizes{};
+  double mu_min = 0.0, mu_max = 0.0;  ///< LM damping bounds (schema <group>.mu_min, <group>.mu_max)
+  std::size_t width_begin = 0;        ///< theta[width_begin..P) are RBF widths, kept >= min_width
+  double min_width = 0.0;             ///< (width_begin = P: the network has no widths)
 };
+
+/// Largest |theta| a learned-state file may hold. Training has no bound of its own; the largest
+/// value in any committed learned state is 798 (HFNC, results/case3), the RBFN's 51, so 1e6 refuses
+/// only values no run produced (an RBFN weight of 1e300 made O = sum w h overflow to inf).
+inline constexpr double kMaxNetworkParameter = 1e6;
 
 }  // namespace armbench::control

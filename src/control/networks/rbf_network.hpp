@@ -42,7 +42,9 @@ class RbfNetwork {
   /// max_i h_i at the last evaluate().
   double max_activation() const noexcept { return h_.size() > 0 ? h_.maxCoeff() : 0.0; }
   std::size_t num_parameters() const noexcept { return static_cast<std::size_t>(learned_.theta.size()); }
-  NetworkLayout layout() const noexcept { return {"rbfn", {m_, s_, n_}}; }
+  NetworkLayout layout() const noexcept {
+    return {"rbfn", {m_, s_, n_}, params_.mu_min, params_.mu_max, s_ * n_ + s_ * m_, params_.min_width};
+  }
 
   /// Back to the initial parameters (paper: centres 25, widths 20, weights 0.2) and mu_0.
   void reset_parameters() noexcept;
