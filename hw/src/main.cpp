@@ -8,9 +8,12 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "common/config_error.hpp"
 #include "exit_codes.hpp"
+#include "experiment/output_policy.hpp"
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
 #include "rt_run.hpp"
@@ -33,7 +36,8 @@ struct CliOptions {
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
-  bool self_test = false, zero_outputs = false, fresh = false, quiet = false;
+  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false;
+  std::vector<std::string> argv;  ///< as given, for manifest.json
 };
 
 void add_options(CLI::App& app, CliOptions& o) {
@@ -48,7 +52,10 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--initial-state", o.initial_state,
                  "directory with learned_<controller>.txt (default: the case's initial_state_from, as armbench run)");
   app.add_flag("--fresh", o.fresh, "ignore the case's initial_state_from: start from the initial rule table / network");
-  app.add_option("-o,--out", o.out, "output directory (replaced atomically)")->capture_default_str();
+  app.add_option("-o,--out", o.out,
+                 "output directory: new or empty; a previous armbench-rt output only with --force (written atomically)")
+      ->capture_default_str();
+  app.add_flag("--force", o.force, "replace the previous armbench-rt output at --out (never anything else)");
   app.add_option("--duration", o.duration, "seconds to run: shorter cuts the reference, longer holds its end");
   app.add_option("--rate", o.rate, "control rate in Hz (default: the case's control_rate_hz)");
   app.add_flag("-q,--quiet", o.quiet, "no summary line on success");
@@ -75,6 +82,8 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   opt.initial_state = o.initial_state;
   opt.fresh = o.fresh;
   opt.out = o.out;
+  opt.force = o.force;
+  opt.argv = o.argv;
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;
@@ -94,6 +103,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
+  options.argv.assign(argv, argv + argc);
   if (const std::string error = usage_error(options); !error.empty()) {
     std::cerr << "armbench-rt: error: " << error << "\n";
     return kExitBadInput;
@@ -101,6 +111,9 @@ int main(int argc, char** argv) {
   try {
     return dispatch(options, app);
   } catch (const armbench::ConfigError& e) {
+    std::cerr << "armbench-rt: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const armbench::experiment::OutputRefused& e) {  // --out: nothing was touched
     std::cerr << "armbench-rt: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {

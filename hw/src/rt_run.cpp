@@ -10,7 +10,9 @@
 #include "exit_codes.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/learned_state.hpp"
+#include "experiment/manifest.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/output_policy.hpp"
 #include "experiment/reference.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
@@ -39,6 +41,7 @@ struct PreparedRun {
   std::vector<JointSample> reference;  ///< what the loop follows, cut or held to --duration
   std::unique_ptr<control::Controller> controller;
   std::string learned_from;
+  std::vector<fs::path> inputs;  ///< every file read: case, URDF, actuators, rt.yaml, learned state
 };
 
 // What the card and the loop gave.
@@ -118,7 +121,24 @@ PreparedRun prepare(const RtRunOptions& opt) {
   p.controller = control::make_controller(ccfg);
   p.learned_from = load_initial_state(opt, p.cfg, p.name, *p.controller);
   p.controller->reset();
+  p.inputs = {p.cfg.file, p.cfg.urdf, p.cfg.actuators, opt.hw.source_file};
+  if (!opt.hw.actuators.empty()) p.inputs.emplace_back(opt.hw.actuators);
+  if (p.learned_from != "initial state") p.inputs.emplace_back(p.learned_from);
   return p;
+}
+
+// manifest.json: what the --out policy recognises ("armbench_output": "rt") and the provenance.
+void write_manifest(const fs::path& dir, const PreparedRun& run, const RtRunOptions& opt) {
+  experiment::ManifestInputs mi;
+  mi.case_name = run.cfg.name;
+  mi.input_files = run.inputs;
+  mi.seed = run.cfg.seed;
+  mi.controllers = {run.name};
+  mi.argv = opt.argv;
+  nlohmann::json manifest = experiment::make_manifest(mi);
+  manifest["armbench_output"] = experiment::output_kind_name(experiment::OutputKind::rt);
+  manifest["program"] = "armbench-rt";
+  experiment::write_file_atomically(dir / experiment::kManifestFileName, manifest.dump(2) + "\n");
 }
 
 // The robot must rest within start_tolerance of the reference's first sample. Nothing is written.
@@ -210,6 +230,8 @@ void report(const PreparedRun& run, const RunOutcome& o, const TimingSummary& ts
 int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic_t& stop, std::ostream& err) {
   // ---- everything that can fail on bad input, before the card is touched ----
   PreparedRun run = prepare(opt);
+  // The --out policy before anything is created (the staging directory) or the card is opened.
+  experiment::check_output_target(opt.out, experiment::OutputKind::rt, opt.force, run.inputs);
   experiment::CycleRecord record;
   record.controller = run.name;
   record.cycle = 1;
@@ -227,6 +249,7 @@ int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic
 
   // ---- outputs (outside the loop) ----
   write_outputs(staging.path(), run, record, timing, outcome, opt.hw);
+  write_manifest(staging.path(), run, opt);
   staging.commit();
   report(run, outcome, timing.summary(), opt, err);
   return outcome.code;

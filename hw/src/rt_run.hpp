@@ -12,7 +12,11 @@
 // Outputs: in `out` (written atomically, also after a trip): metrics.csv (the simulator's schema),
 //          timing.csv (period, |period - nominal|, wake-up latency, execution: mean, std, min,
 //          max, p99, overruns), timing_cycles.csv, timeseries_<controller>_c1.csv,
-//          learned_<controller>.txt, run.txt (outcome, trip reason, read-back, real-time status).
+//          learned_<controller>.txt, run.txt (outcome, trip reason, read-back, real-time status),
+//          manifest.json ("armbench_output": "rt": what the --out policy recognises; inputs' SHA-256,
+//          argv). `out` follows armbench's --out policy, checked before the card is opened: a
+//          previous armbench-rt output is replaced only with `force`, anything else that exists
+//          (a user's directory, a file, a device, an input's directory) is refused (exit 2).
 //          Returns the exit code (exit_codes.hpp; 18 when an output did not go to 0 V).
 #include <atomic>
 #include <csignal>
@@ -20,6 +24,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hw_config.hpp"
 
@@ -28,12 +33,14 @@ namespace armbench::hw {
 struct RtRunOptions {
   HwConfig hw;
   std::filesystem::path case_file;
-  std::string controller;               ///< empty: the case's first controller
-  std::filesystem::path initial_state;  ///< directory with learned_<controller>.txt; empty: the
-                                        ///< case's initial_state_from (resolved as `armbench run` does)
-  bool fresh = false;                   ///< ignore initial_state_from: start from the initial state
-  std::filesystem::path out = "rt_out";
-  std::optional<double> duration;  ///< s
+  std::string controller;                ///< empty: the case's first controller
+  std::filesystem::path initial_state;   ///< directory with learned_<controller>.txt; empty: the
+                                         ///< case's initial_state_from (resolved as `armbench run` does)
+  bool fresh = false;                    ///< ignore initial_state_from: start from the initial state
+  std::filesystem::path out = "rt_out";  ///< the --out policy of armbench (experiment/output_policy.hpp)
+  bool force = false;                    ///< replace a previous armbench-rt output at `out`
+  std::vector<std::string> argv;         ///< the program's argv, for manifest.json
+  std::optional<double> duration;        ///< s
   std::optional<double> rate_hz;
   bool quiet = false;
 };

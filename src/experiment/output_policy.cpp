@@ -57,8 +57,7 @@ bool is_same_or_ancestor(const fs::path& dir, const fs::path& p) {
   throw OutputRefused("--out " + out.string() + ": " + why + "; nothing was written or removed");
 }
 
-void check_not_a_protected_place(const fs::path& out, const fs::path& real,
-                                 const std::vector<fs::path>& inputs) {
+void check_not_a_protected_place(const fs::path& out, const fs::path& real, const std::vector<fs::path>& inputs) {
   if (real == real.root_path()) refuse(out, "is the root directory");
   if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
     if (is_same_or_ancestor(real, resolved(home))) refuse(out, "is the home directory or one of its ancestors");
@@ -76,9 +75,14 @@ void check_not_a_protected_place(const fs::path& out, const fs::path& real,
 
 const char* output_kind_name(OutputKind kind) {
   switch (kind) {
-    case OutputKind::run: return "run";
-    case OutputKind::reproduce: return "reproduce";
-    case OutputKind::render: return "render";
+    case OutputKind::run:
+      return "run";
+    case OutputKind::reproduce:
+      return "reproduce";
+    case OutputKind::render:
+      return "render";
+    case OutputKind::rt:
+      return "rt";
   }
   return "unknown";
 }
@@ -88,7 +92,7 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
   if (j) {
     const auto it = j->find("armbench_output");
     if (it != j->end() && it->is_string()) {
-      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render})
+      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::rt})
         if (*it == output_kind_name(k)) return k;
       return std::nullopt;
     }
@@ -96,7 +100,8 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
     return std::nullopt;
   }
   std::error_code ec;
-  const bool report = fs::is_regular_file(dir / kPaperComparisonFileName, ec) && fs::is_regular_file(dir / kClaimsFileName, ec);
+  const bool report =
+      fs::is_regular_file(dir / kPaperComparisonFileName, ec) && fs::is_regular_file(dir / kClaimsFileName, ec);
   const std::optional<nlohmann::json> case1 = read_manifest(dir / "case1");
   if (report && case1 && is_legacy_run_manifest(*case1)) return OutputKind::reproduce;
   return std::nullopt;
@@ -120,8 +125,8 @@ void check_output_target(const fs::path& out, OutputKind kind, bool force, const
     refuse(out, std::string("holds an armbench ") + output_kind_name(*found) + " output, not a " +
                     output_kind_name(kind) + " output; choose another directory");
   if (!force)
-    refuse(out, std::string("holds a previous armbench ") + output_kind_name(kind) +
-                    " output; pass --force to replace it");
+    refuse(out,
+           std::string("holds a previous armbench ") + output_kind_name(kind) + " output; pass --force to replace it");
 }
 
 }  // namespace armbench::experiment

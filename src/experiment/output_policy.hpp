@@ -23,7 +23,7 @@
 namespace armbench::experiment {
 
 /// What a results directory holds; written as "armbench_output" into its manifest.json.
-enum class OutputKind { run, reproduce, render };
+enum class OutputKind { run, reproduce, render, rt };
 
 const char* output_kind_name(OutputKind kind);
 
@@ -34,8 +34,8 @@ class OutputRefused : public std::runtime_error {
 
 /// The kind of armbench output `dir` holds, from its manifest.json; nullopt when it is not one.
 /// Manifests written before the "armbench_output" key existed are recognised by their fields
-/// (a run: "case" with main's "tool": "armbench", or "case", "git_commit", "input_files"; a reproduction: paper_comparison.csv, claims.csv
-/// and a run manifest in case1/).
+/// (a run: "case" with main's "tool": "armbench", or "case", "git_commit", "input_files"; a reproduction:
+/// paper_comparison.csv, claims.csv and a run manifest in case1/).
 std::optional<OutputKind> recognise_output(const std::filesystem::path& dir);
 
 /// Throws OutputRefused unless writing `kind` to `out` is allowed by the rules above.

@@ -1,6 +1,6 @@
 # armbench_model: the immutable robot description (URDF via urdfdom) and the actuator data (YAML).
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-add_library(armbench_model STATIC robot_model.cpp urdf_reader.cpp actuator_model.cpp actuator_schema.cpp
+add_library(armbench_model STATIC robot_model.cpp urdf_reader.cpp urdf_text_checks.cpp actuator_model.cpp actuator_schema.cpp
             actuator_writer.cpp)
 target_link_libraries(armbench_model
   PUBLIC armbench_common armbench_params Eigen3::Eigen

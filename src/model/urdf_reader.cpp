@@ -10,15 +10,16 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "common/config_error.hpp"
 #include "common/input_file.hpp"
 #include "model/robot_model.hpp"
+#include "model/urdf_text_checks.hpp"
 
 namespace armbench::model {
 namespace {
-
 
 // urdfdom reports parse problems through console_bridge; capture them so the ConfigError can
 // quote urdfdom's own reason instead of printing it to stderr.
@@ -112,50 +113,14 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
                       "principal moments break the triangle inequality (I1 + I2 >= I3): not a rigid body");
 }
 
-
 // The file's text parsed by urdfdom; a malformed file is a ConfigError quoting urdfdom's reason.
 constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;  // models/rvm1_slide.urdf is about 10 kB
 constexpr int kMaxUrdfDepth = 64;
 
-// Element nesting beyond kMaxUrdfDepth would overflow the stack of urdfdom's recursive XML
-// parser (TinyXML); counted on the text before it parses. Comments, declarations and CDATA are
-// skipped; "<a/>" does not nest.
-enum class XmlTag { open, close, self_closing, markup, unterminated };
-
-// The tag starting with '<' at `i` and where it ends (comments, CDATA, declarations are markup).
-XmlTag classify_tag(const std::string& text, std::size_t i, std::size_t& end) {
-  const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-  if (next == '!' || next == '?') {
-    const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
-    end = text.find(close, i + 2);
-    return end == std::string::npos ? XmlTag::unterminated : XmlTag::markup;
-  }
-  end = text.find('>', i + 1);
-  if (end == std::string::npos) return XmlTag::unterminated;
-  if (next == '/') return XmlTag::close;
-  return text[end - 1] == '/' ? XmlTag::self_closing : XmlTag::open;
-}
-
-void check_xml_depth(const std::string& text, const std::string& path) {
-  int depth = 0, line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') ++line;
-    if (text[i] != '<') continue;
-    std::size_t end = 0;
-    const XmlTag tag = classify_tag(text, i, end);
-    if (tag == XmlTag::unterminated) return;  // urdfdom reports it
-    if (tag == XmlTag::close && depth > 0) --depth;
-    if (tag == XmlTag::open && ++depth > kMaxUrdfDepth)
-      throw ConfigError(path, line, "", "", "XML elements nested deeper than " + std::to_string(kMaxUrdfDepth) +
-                                                " levels (a URDF nests about 4)");
-    for (std::size_t k = i + 1; k < end; ++k) line += text[k] == '\n';
-    i = end;
-  }
-}
-
 urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
   std::istringstream buffer(read_input_file(path, kMaxUrdfBytes));  // regular files only, size-capped
-  check_xml_depth(buffer.str(), path);
+  check_xml_depth(buffer.str(), path, kMaxUrdfDepth);
+  check_mass_values(buffer.str(), path);
 
   // console_bridge's handler is process-global: serialise concurrent loads.
   static std::mutex console_mutex;
@@ -170,6 +135,9 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
     handler.messages += e.what();
   }
   console_bridge::useOutputHandler(previous);
+  // urdfdom finds no root when every link has a parent joint: the joints close a loop.
+  if (handler.messages.find("No root link found") != std::string::npos)
+    handler.messages += " (every link has a parent joint: a kinematic cycle)";
   if (!urdf || !urdf->getRoot())
     throw ConfigError(path, 0, "robot", "",
                       "malformed URDF" + (handler.messages.empty() ? std::string() : ": " + handler.messages));
@@ -253,12 +221,21 @@ JointSpec read_joint(const std::string& path, const urdf::Joint& uj, const std::
   return j;
 }
 
-// Breadth-first from the root so that parents precede children in links and joints.
+// Breadth-first from the root so that parents precede children in links and joints. A link reached
+// twice (a joint closes a loop: urdfdom keeps the link's last parent and lists it as a child of
+// both) or a link not reached at all (a loop or a tree apart from the root's) is a kinematic cycle
+// or a second tree: a URDF is one tree.
 void read_tree(const std::string& path, const urdf::ModelInterface& urdf, RobotModel& model) {
   std::vector<urdf::LinkConstSharedPtr> queue{urdf.getRoot()};
+  std::set<std::string> queued{urdf.getRoot()->name};
   std::map<std::string, int> link_ids;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const urdf::Link& ul = *queue[qi];
+    for (const auto& child : ul.child_links)
+      if (!queued.insert(child->name).second)
+        throw ConfigError(path, 0, "link[" + child->name + "]", "",
+                          "kinematic cycle: reached again as a child of link '" + ul.name +
+                              "' (a URDF must be a tree: every link has one parent joint)");
     LinkSpec link = read_link(path, ul);
     if (const auto& uj = ul.parent_joint) {
       model.joints.push_back(read_joint(path, *uj, link_ids, static_cast<int>(model.links.size())));
@@ -268,6 +245,13 @@ void read_tree(const std::string& path, const urdf::ModelInterface& urdf, RobotM
     model.links.push_back(std::move(link));
     for (const auto& child : ul.child_links) queue.push_back(child);
   }
+  std::vector<urdf::LinkSharedPtr> all;
+  urdf.getLinks(all);
+  for (const auto& l : all)
+    if (!queued.count(l->name))
+      throw ConfigError(path, 0, "link[" + l->name + "]", "",
+                        "not connected to the root link '" + urdf.getRoot()->name +
+                            "' (a kinematic cycle or a second tree; a URDF must be one tree)");
 }
 
 // J1..J6 by their URDF names (kActuatedJointNames), each of the kind the layout says.

@@ -204,6 +204,36 @@ TEST(RtBadInput, BadFilesAndArguments) {
   EXPECT_EQ(count_writes(r.log), 0u);
 }
 
+// --out follows armbench's policy (experiment/output_policy.hpp, issue 12): a user's directory, a
+// file or a device is refused before the card is touched and left as it was; a previous
+// armbench-rt output is replaced only with --force.
+TEST(RtBadInput, OutFollowsTheOutPolicy) {
+  const fs::path dir = scratch("out_policy");
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "notes.txt") << "a user's file\n";
+  RtRun r = run_rt("out_mine", "", case2_args(dir / "mine", 0.2));
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("not an armbench output"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "mine" / "notes.txt"));
+  EXPECT_EQ(count_writes(r.log), 0u);
+  std::ofstream(dir / "file") << "x";
+  r = run_rt("out_file", "", case2_args(dir / "file", 0.2));
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("is an existing file"), std::string::npos) << r.output;
+  r = run_rt("out_dev", "", case2_args("/dev/null", 0.2));
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("device, FIFO or socket"), std::string::npos) << r.output;
+  // A run, then the same --out again: refused without --force, replaced with it.
+  r = run_rt("out_first", "", case2_args(dir / "rt", 0.2));
+  ASSERT_EQ(r.code, kExitOk) << r.output;
+  EXPECT_NE(slurp((dir / "rt" / "manifest.json").string()).find("\"armbench_output\": \"rt\""), std::string::npos);
+  r = run_rt("out_again", "", case2_args(dir / "rt", 0.2));
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("pass --force"), std::string::npos) << r.output;
+  r = run_rt("out_force", "", case2_args(dir / "rt", 0.2) + " --force");
+  EXPECT_EQ(r.code, kExitOk) << r.output;
+}
+
 TEST(RtSelfTest, ReadsEveryEncoderAndWritesZeroEverywhere) {
   const RtRun r = run_rt("selftest", "", "--self-test");
   EXPECT_EQ(r.code, kExitOk) << r.output;

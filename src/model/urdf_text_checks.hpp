@@ -1,0 +1,16 @@
+#pragma once
+// Checks on a URDF's text before urdfdom parses it, for what urdfdom cannot be trusted with:
+//   check_xml_depth     element nesting beyond max_depth would overflow the stack of urdfdom's
+//                       recursive XML parser (TinyXML): refused with the line where it happens;
+//   check_mass_values   every <mass value="..."> is a finite number: urdfdom reads "nan" or
+//                       "1e999" as a mass of 0, which would be reported as a massless link.
+// Input : the file's text and its path (for the errors). Output: nothing, or a ConfigError naming
+//         the file, the line and (masses) the field link[<name>]/inertial/mass and the value.
+#include <string>
+
+namespace armbench::model {
+
+void check_xml_depth(const std::string& text, const std::string& path, int max_depth);
+void check_mass_values(const std::string& text, const std::string& path);
+
+}  // namespace armbench::model
