@@ -65,6 +65,13 @@ target_link_libraries(armbench_rt_core
   PUBLIC armbench_pci8136_api armbench_common
   PRIVATE armbench_yaml armbench_model armbench_results_format armbench_warnings)
 
+# The sanitize preset (ARMBENCH_FAST_TESTS_ONLY) tests the hardware layer's units only (tests/hw:
+# test_hw_units; the rt.yaml fuzz target): no card library, no armbench-rt, no package.
+if(ARMBENCH_FAST_TESTS_ONLY)
+  set_target_properties(armbench_virtual_pci8136 PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  return()
+endif()
+
 add_library(armbench_rt_card STATIC
   src/pci8136_hardware.cpp
   src/emergency_stop.cpp

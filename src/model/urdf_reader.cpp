@@ -121,6 +121,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
   std::istringstream buffer(read_input_file(path, kMaxUrdfBytes));  // regular files only, size-capped
   check_xml_depth(buffer.str(), path, kMaxUrdfDepth);
   check_mass_values(buffer.str(), path);
+  check_joint_graph(buffer.str(), path);
 
   // console_bridge's handler is process-global: serialise concurrent loads.
   static std::mutex console_mutex;
@@ -135,9 +136,6 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
     handler.messages += e.what();
   }
   console_bridge::useOutputHandler(previous);
-  // urdfdom finds no root when every link has a parent joint: the joints close a loop.
-  if (handler.messages.find("No root link found") != std::string::npos)
-    handler.messages += " (every link has a parent joint: a kinematic cycle)";
   if (!urdf || !urdf->getRoot())
     throw ConfigError(path, 0, "robot", "",
                       "malformed URDF" + (handler.messages.empty() ? std::string() : ": " + handler.messages));
@@ -296,6 +294,14 @@ void check_moving_masses(const std::string& path, const RobotModel& model) {
 
 RobotModel load_urdf(const std::string& path) {
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_file(path);
+  // urdfdom's links own their children (shared_ptr): a kinematic cycle in the file is a reference
+  // cycle that would leak. The model is copied out below; break every child list when done.
+  struct BreakLinkCycles {
+    urdf::ModelInterface& m;
+    ~BreakLinkCycles() {
+      for (auto& [name, link] : m.links_) link->child_links.clear();
+    }
+  } const break_cycles{*urdf};
   RobotModel model;
   model.source_file = path;
   model.name = urdf->getName();

@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <optional>
+#include <set>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "common/config_error.hpp"
 
@@ -104,6 +108,65 @@ void check_mass_values(const std::string& text, const std::string& path) {
         throw ConfigError(path, line, "link[" + link + "]/inertial/mass", *value, "mass must be a finite number");
     }
   });
+}
+
+namespace {
+
+// The links and joints of the text: link names, and per child link the joints naming it with
+// their parent link (a joint's <parent link> and <child link>, read inside its element).
+struct JointGraph {
+  std::set<std::string> links;
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> parents;  ///< child -> (joint, parent)
+};
+
+JointGraph read_joint_graph(const std::string& text) {
+  JointGraph g;
+  std::string joint, parent, child;
+  bool in_joint = false;
+  for_each_tag(text, [&](XmlTag tag, std::size_t begin, std::size_t end, int) {
+    if (tag == XmlTag::close && tag_is(text, begin + 1, "joint") && in_joint) {
+      if (!child.empty()) g.parents[child].emplace_back(joint, parent);
+      in_joint = false;
+    }
+    if (tag != XmlTag::open && tag != XmlTag::self_closing) return;
+    if (tag_is(text, begin, "link") && !in_joint) g.links.insert(attribute(text, begin, end, "name").value_or(""));
+    if (tag_is(text, begin, "joint") && tag == XmlTag::open) {
+      in_joint = true;
+      joint = attribute(text, begin, end, "name").value_or("");
+      parent.clear();
+      child.clear();
+    }
+    if (in_joint && tag_is(text, begin, "parent")) parent = attribute(text, begin, end, "link").value_or("");
+    if (in_joint && tag_is(text, begin, "child")) child = attribute(text, begin, end, "link").value_or("");
+  });
+  return g;
+}
+
+}  // namespace
+
+void check_joint_graph(const std::string& text, const std::string& path) {
+  const JointGraph g = read_joint_graph(text);
+  for (const auto& [child, joints] : g.parents)
+    if (joints.size() > 1)
+      throw ConfigError(path, 0, "link[" + child + "]", "",
+                        "the child of two joints ('" + joints[0].first + "' and '" + joints[1].first +
+                            "'): a kinematic loop (a URDF is a tree: every link has one parent joint)");
+  // One parent each: following parents from any link must end at a root, not come back.
+  std::map<std::string, int> state;  // 1: on the current walk, 2: leads to a root
+  for (const std::string& start : g.links) {
+    std::vector<std::string> walk;
+    for (std::string link = start; state[link] == 0;) {
+      state[link] = 1;
+      walk.push_back(link);
+      const auto it = g.parents.find(link);
+      if (it == g.parents.end()) break;
+      link = it->second.front().second;
+      if (state[link] == 1)
+        throw ConfigError(path, 0, "link[" + link + "]", "",
+                          "kinematic cycle: following the parent joints from it comes back to it (a URDF is a tree)");
+    }
+    for (const std::string& l : walk) state[l] = 2;
+  }
 }
 
 }  // namespace armbench::model
