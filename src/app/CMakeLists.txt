@@ -15,11 +15,12 @@ add_library(armbench_cli STATIC
   cmd_params.cpp
   cmd_readings.cpp
   cmd_reproduce.cpp
-  cmd_run.cpp)
+  cmd_run.cpp
+  cmd_sweep.cpp)
 target_include_directories(armbench_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench_cli
   PUBLIC CLI11::CLI11 armbench_common armbench_params armbench_plant_options armbench_control armbench_kinematics
-         armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify
+         armbench_trajectory armbench_model armbench_plant armbench_experiment armbench_identify armbench_sweep
   PRIVATE armbench_warnings)
 if(ARMBENCH_BUILD_RENDER)
   target_sources(armbench_cli PRIVATE cmd_render.cpp)

@@ -109,12 +109,12 @@ std::vector<ControllerRun> select_controllers(const CaseConfig& cfg, const fs::p
 
 // Everything that can be wrong with the input is found here, before anything runs.
 void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) {
-  p.cfg = load_case(case_yaml);
+  p.cfg = load_case(case_yaml, opt.overrides);
   if (opt.seed) p.cfg.seed = *opt.seed;
   if (opt.actuators) p.cfg.actuators = *opt.actuators;
   p.selected = select_controllers(p.cfg, case_yaml, opt);
   p.robot = model::load_urdf(p.cfg.urdf.string());
-  p.actuators = model::load_actuators(p.cfg.actuators.string());
+  p.actuators = load_case_actuators(p.cfg);
   p.ref = make_reference(p.cfg, joint_limits_from_model(p.robot));
   p.state_dir = initial_state_dir(p.cfg, opt.out, opt.initial_state_dir, false);
   p.jobs.resize(p.selected.size());
@@ -130,29 +130,20 @@ void prepare(const fs::path& case_yaml, const RunOptions& opt, PreparedCase& p) 
   }
 }
 
-// One job: every cycle of one controller, its learned state carried across cycles and saved after
-// the reported cycle and (long runs) after the last. Exceptions are kept for the caller.
+// One job: run_controller_cycles with the case's initial state and progress lines. Exceptions are
+// kept for the caller.
 void run_job(const PreparedCase& p, const plant::PlantOptions& popt, Progress& progress, Job& job) {
   try {
     const ControllerRun& run = *job.run;
-    plant::RobotPlant plant(p.robot, p.actuators, popt);
-    std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
-    if (job.initial_state) load_initial_state(*controller, p.cfg, *job.initial_state);
-    const int total = run.total_cycles();
-    for (int c = 1; c <= total; ++c) {
-      job.cycles.push_back(run_cycle(plant, *controller, p.ref, run.name, c));
-      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(c) + "/" + std::to_string(total) +
-                    ": RMS " + rms_summary(p.cfg.name, job.cycles.back()));
-      std::ostringstream state;
-      if (c == run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_reported = state.str();
-      }
-      if (c == total && total != run.cycles) {
-        controller->save_learned_state(state);
-        job.learned_final = state.str();
-      }
-    }
+    std::function<void(control::Controller&)> load;
+    if (job.initial_state) load = [&](control::Controller& c) { load_initial_state(c, p.cfg, *job.initial_state); };
+    ControllerCycles out = run_controller_cycles(p.robot, p.actuators, popt, p.ref, run, load, [&](const CycleRecord& r) {
+      progress.line("[" + p.cfg.name + "] " + run.name + " cycle " + std::to_string(r.cycle) + "/" +
+                    std::to_string(run.total_cycles()) + ": RMS " + rms_summary(p.cfg.name, r));
+    });
+    job.cycles = std::move(out.cycles);
+    job.learned_reported = std::move(out.learned_reported);
+    job.learned_final = std::move(out.learned_final);
   } catch (...) {
     job.error = std::current_exception();
   }
@@ -217,6 +208,7 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
   mi.argv = opt.argv;
   mi.resolved_configuration = resolved_configuration(p.cfg, p.selected, p.actuators);
   nlohmann::json manifest = make_manifest(mi);
+  if (!p.cfg.overrides.empty()) manifest["overrides"] = override_texts(p.cfg.overrides);  // --set, in order
   manifest["armbench_output"] = "run";  // what the --out policy recognises (output_policy.hpp)
   manifest["reported_cycles"] = result.reported_cycles;
   manifest["control_rate_hz"] = p.cfg.control_rate_hz;
@@ -228,9 +220,34 @@ void write_case_manifest(const PreparedCase& p, const CaseResult& result, const 
 
 }  // namespace
 
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& popt, const ReferenceTable& ref,
+                                       const ControllerRun& run, const std::function<void(control::Controller&)>& load_state,
+                                       const std::function<void(const CycleRecord&)>& after_cycle) {
+  ControllerCycles out;
+  plant::RobotPlant plant(robot, actuators, popt);
+  std::unique_ptr<control::Controller> controller = control::make_controller(run.config);
+  if (load_state) load_state(*controller);
+  const int total = run.total_cycles();
+  for (int c = 1; c <= total; ++c) {
+    out.cycles.push_back(run_cycle(plant, *controller, ref, run.name, c));
+    if (after_cycle) after_cycle(out.cycles.back());
+    std::ostringstream state;
+    if (c == run.cycles) {
+      controller->save_learned_state(state);
+      out.learned_reported = state.str();
+    }
+    if (c == total && total != run.cycles) {
+      controller->save_learned_state(state);
+      out.learned_final = state.str();
+    }
+  }
+  return out;
+}
+
 void validate_case_inputs(const CaseConfig& cfg) {
   const model::RobotModel robot = model::load_urdf(cfg.urdf.string());
-  model::load_actuators(cfg.actuators.string());
+  load_case_actuators(cfg);
   make_reference(cfg, joint_limits_from_model(robot));
   for (const ControllerRun& r : cfg.controllers) control::make_controller(r.config);
 }

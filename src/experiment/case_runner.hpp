@@ -21,8 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/reference.hpp"
+#include "plant/plant_options.hpp"
 
 namespace armbench::experiment {
 
@@ -33,6 +36,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;                       ///< override of the case's seed
   std::optional<std::filesystem::path> initial_state_dir;  ///< override of initial_state_from
   std::optional<std::filesystem::path> actuators;          ///< override of the case's model.actuators
+  Overrides overrides;  ///< --set KEY=VALUE edits of the case and actuator files (overrides.hpp)
   bool quiet = false;
   int jobs = 2;
   std::vector<std::string> argv;  ///< the program's argv as given, recorded in manifest.json
@@ -54,6 +58,20 @@ struct CaseResult {
 };
 
 CaseResult run_case(const std::filesystem::path& case_yaml, const RunOptions& options);
+
+/// What one job of run_case does, for other runners (sweeps): every cycle of `run` (total_cycles())
+/// in sequence on its own plant, the learned state carried across cycles; `load_state` (when set)
+/// loads the initial learned state into the new controller; `after_cycle` sees each record.
+struct ControllerCycles {
+  std::vector<CycleRecord> cycles;
+  std::string learned_reported;  ///< after cycle run.cycles (what later cases load)
+  std::string learned_final;     ///< after the last cycle, when a long run went beyond run.cycles
+};
+ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
+                                       const plant::PlantOptions& plant_options, const ReferenceTable& ref,
+                                       const ControllerRun& run,
+                                       const std::function<void(control::Controller&)>& load_state = {},
+                                       const std::function<void(const CycleRecord&)>& after_cycle = {});
 
 /// Reads and checks everything a run of `cfg` needs but the learned-state files: the model and
 /// actuator files, the reference trajectory (reachability, joint limits), the construction of

@@ -81,6 +81,8 @@ const char* output_kind_name(OutputKind kind) {
       return "reproduce";
     case OutputKind::render:
       return "render";
+    case OutputKind::sweep:
+      return "sweep";
     case OutputKind::rt:
       return "rt";
   }
@@ -92,7 +94,8 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
   if (j) {
     const auto it = j->find("armbench_output");
     if (it != j->end() && it->is_string()) {
-      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::rt})
+      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::sweep,
+                           OutputKind::rt})
         if (*it == output_kind_name(k)) return k;
       return std::nullopt;
     }
