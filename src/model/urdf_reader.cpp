@@ -10,15 +10,16 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "common/config_error.hpp"
 #include "common/input_file.hpp"
 #include "model/robot_model.hpp"
+#include "model/urdf_text_checks.hpp"
 
 namespace armbench::model {
 namespace {
-
 
 // urdfdom reports parse problems through console_bridge; capture them so the ConfigError can
 // quote urdfdom's own reason instead of printing it to stderr.
@@ -112,50 +113,15 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
                       "principal moments break the triangle inequality (I1 + I2 >= I3): not a rigid body");
 }
 
-
 // The file's text parsed by urdfdom; a malformed file is a ConfigError quoting urdfdom's reason.
 constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;  // models/rvm1_slide.urdf is about 10 kB
 constexpr int kMaxUrdfDepth = 64;
 
-// Element nesting beyond kMaxUrdfDepth would overflow the stack of urdfdom's recursive XML
-// parser (TinyXML); counted on the text before it parses. Comments, declarations and CDATA are
-// skipped; "<a/>" does not nest.
-enum class XmlTag { open, close, self_closing, markup, unterminated };
-
-// The tag starting with '<' at `i` and where it ends (comments, CDATA, declarations are markup).
-XmlTag classify_tag(const std::string& text, std::size_t i, std::size_t& end) {
-  const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-  if (next == '!' || next == '?') {
-    const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
-    end = text.find(close, i + 2);
-    return end == std::string::npos ? XmlTag::unterminated : XmlTag::markup;
-  }
-  end = text.find('>', i + 1);
-  if (end == std::string::npos) return XmlTag::unterminated;
-  if (next == '/') return XmlTag::close;
-  return text[end - 1] == '/' ? XmlTag::self_closing : XmlTag::open;
-}
-
-void check_xml_depth(const std::string& text, const std::string& path) {
-  int depth = 0, line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') ++line;
-    if (text[i] != '<') continue;
-    std::size_t end = 0;
-    const XmlTag tag = classify_tag(text, i, end);
-    if (tag == XmlTag::unterminated) return;  // urdfdom reports it
-    if (tag == XmlTag::close && depth > 0) --depth;
-    if (tag == XmlTag::open && ++depth > kMaxUrdfDepth)
-      throw ConfigError(path, line, "", "", "XML elements nested deeper than " + std::to_string(kMaxUrdfDepth) +
-                                                " levels (a URDF nests about 4)");
-    for (std::size_t k = i + 1; k < end; ++k) line += text[k] == '\n';
-    i = end;
-  }
-}
-
 urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
   std::istringstream buffer(read_input_file(path, kMaxUrdfBytes));  // regular files only, size-capped
-  check_xml_depth(buffer.str(), path);
+  check_xml_depth(buffer.str(), path, kMaxUrdfDepth);
+  check_mass_values(buffer.str(), path);
+  check_joint_graph(buffer.str(), path);
 
   // console_bridge's handler is process-global: serialise concurrent loads.
   static std::mutex console_mutex;
@@ -253,12 +219,21 @@ JointSpec read_joint(const std::string& path, const urdf::Joint& uj, const std::
   return j;
 }
 
-// Breadth-first from the root so that parents precede children in links and joints.
+// Breadth-first from the root so that parents precede children in links and joints. A link reached
+// twice (a joint closes a loop: urdfdom keeps the link's last parent and lists it as a child of
+// both) or a link not reached at all (a loop or a tree apart from the root's) is a kinematic cycle
+// or a second tree: a URDF is one tree.
 void read_tree(const std::string& path, const urdf::ModelInterface& urdf, RobotModel& model) {
   std::vector<urdf::LinkConstSharedPtr> queue{urdf.getRoot()};
+  std::set<std::string> queued{urdf.getRoot()->name};
   std::map<std::string, int> link_ids;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const urdf::Link& ul = *queue[qi];
+    for (const auto& child : ul.child_links)
+      if (!queued.insert(child->name).second)
+        throw ConfigError(path, 0, "link[" + child->name + "]", "",
+                          "kinematic cycle: reached again as a child of link '" + ul.name +
+                              "' (a URDF must be a tree: every link has one parent joint)");
     LinkSpec link = read_link(path, ul);
     if (const auto& uj = ul.parent_joint) {
       model.joints.push_back(read_joint(path, *uj, link_ids, static_cast<int>(model.links.size())));
@@ -268,6 +243,13 @@ void read_tree(const std::string& path, const urdf::ModelInterface& urdf, RobotM
     model.links.push_back(std::move(link));
     for (const auto& child : ul.child_links) queue.push_back(child);
   }
+  std::vector<urdf::LinkSharedPtr> all;
+  urdf.getLinks(all);
+  for (const auto& l : all)
+    if (!queued.count(l->name))
+      throw ConfigError(path, 0, "link[" + l->name + "]", "",
+                        "not connected to the root link '" + urdf.getRoot()->name +
+                            "' (a kinematic cycle or a second tree; a URDF must be one tree)");
 }
 
 // J1..J6 by their URDF names (kActuatedJointNames), each of the kind the layout says.
@@ -312,6 +294,14 @@ void check_moving_masses(const std::string& path, const RobotModel& model) {
 
 RobotModel load_urdf(const std::string& path) {
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_file(path);
+  // urdfdom's links own their children (shared_ptr): a kinematic cycle in the file is a reference
+  // cycle that would leak. The model is copied out below; break every child list when done.
+  struct BreakLinkCycles {
+    urdf::ModelInterface& m;
+    ~BreakLinkCycles() {
+      for (auto& [name, link] : m.links_) link->child_links.clear();
+    }
+  } const break_cycles{*urdf};
   RobotModel model;
   model.source_file = path;
   model.name = urdf->getName();
