@@ -30,6 +30,7 @@ struct CommandEntry {
 };
 
 // One per cmd_<name>.cpp.
+std::function<int()> add_export_command(CLI::App& root);
 std::function<int()> add_fk_command(CLI::App& root);
 std::function<int()> add_identify_command(CLI::App& root);
 std::function<int()> add_ik_command(CLI::App& root);
@@ -39,6 +40,7 @@ std::function<int()> add_readings_command(CLI::App& root);
 std::function<int()> add_render_command(CLI::App& root);  ///< only in a build with the renderer
 std::function<int()> add_reproduce_command(CLI::App& root);
 std::function<int()> add_run_command(CLI::App& root);
+std::function<int()> add_serve_command(CLI::App& root);
 std::function<int()> add_sweep_command(CLI::App& root);
 
 /// Every subcommand of the program, in the order `armbench --help` lists them.

@@ -18,6 +18,7 @@ namespace armbench::app {
 
 std::vector<CommandEntry> all_commands() {
   return {
+      {"export", add_export_command},
       {"fk", add_fk_command},
       {"identify", add_identify_command},
       {"ik", add_ik_command},
@@ -29,6 +30,7 @@ std::vector<CommandEntry> all_commands() {
 #endif
       {"reproduce", add_reproduce_command},
       {"run", add_run_command},
+      {"serve", add_serve_command},
       {"sweep", add_sweep_command},
   };
 }

@@ -80,6 +80,7 @@ const char* output_kind_name(OutputKind kind) {
     case OutputKind::reproduce: return "reproduce";
     case OutputKind::render: return "render";
     case OutputKind::sweep: return "sweep";
+    case OutputKind::exported: return "export";
   }
   return "unknown";
 }
@@ -89,7 +90,8 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
   if (j) {
     const auto it = j->find("armbench_output");
     if (it != j->end() && it->is_string()) {
-      for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::sweep})
+      for (OutputKind k :
+           {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::sweep, OutputKind::exported})
         if (*it == output_kind_name(k)) return k;
       return std::nullopt;
     }
