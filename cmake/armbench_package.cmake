@@ -47,7 +47,7 @@ set(_armbench_public_case case
     experiment/metrics.hpp experiment/output_policy.hpp experiment/overrides.hpp experiment/reference.hpp
     experiment/timeseries_csv.hpp)
 set(_armbench_public_experiment experiment
-    experiment/case_runner.hpp experiment/run_target.hpp)
+    experiment/case_runner.hpp experiment/run_monitor.hpp experiment/run_target.hpp)
 
 set(ARMBENCH_PACKAGE_TARGETS)
 foreach(layer common params yaml control kinematics trajectory model plant_options plant results_format case
