@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/csv_fields.hpp"
 #include "common/config_error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
@@ -25,14 +26,6 @@ struct ErrorStats {
 
 std::string fixed(double v) { return fixed6(v); }  // checked, never truncated (common/number_format.hpp)
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 }  // namespace
 
@@ -100,7 +93,7 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
-    const std::vector<std::string> c = split_csv(line);
+    const std::vector<std::string> c = split_csv_fields(line);
     if (c.size() != kMetricsColumns)
       throw ConfigError(file.string(), lineno, "", line, "expected " + std::to_string(kMetricsColumns) + " columns");
     if (c[3] != "true" && c[3] != "false")

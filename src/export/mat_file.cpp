@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/csv_fields.hpp"
 #include "common/parameter_spec.hpp"
 #include "experiment/results_format.hpp"
 #include "export/controller_fuzzy_systems.hpp"
@@ -22,14 +23,6 @@ struct Csv {
   std::vector<std::vector<std::string>> rows;
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 Csv read_csv(const fs::path& file) {
   std::ifstream in(file);
@@ -37,10 +30,10 @@ Csv read_csv(const fs::path& file) {
   Csv csv;
   std::string line;
   std::getline(in, line);
-  csv.header = split(line);
+  csv.header = split_csv_fields(line);
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    csv.rows.push_back(split(line));
+    csv.rows.push_back(split_csv_fields(line));
     if (csv.rows.back().size() != csv.header.size())
       throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": " + std::to_string(csv.rows.back().size()) +
                                " fields, the header has " + std::to_string(csv.header.size()));

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/csv_fields.hpp"
 #include "common/config_error.hpp"
 
 namespace armbench::identify {
@@ -15,13 +16,6 @@ constexpr std::pair<const char*, Quantity> kSuffixes[] = {
     {"_ref", Quantity::Reference}, {"_meas", Quantity::Measured}, {"_err", Quantity::Error},
     {"_u", Quantity::Command},     {"_u_fuzzy", Quantity::Fuzzy}, {"_u_net", Quantity::Network}};
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 // The stem "J3" / "X": joint 0..5 or tool axis 0..2.
 std::optional<std::pair<bool, std::size_t>> parse_stem(const std::string& stem) {
@@ -76,7 +70,7 @@ RecordedSeries read_recorded_series(const std::filesystem::path& file) {
   if (!in) throw ConfigError(file.string(), 0, "", "", "cannot open the recorded time series");
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(file.string(), 1, "", "", "empty file (expected a header)");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_fields(line);
   check_time_column(file, header);
   RecordedSeries out;
   std::vector<std::vector<double>> cols(header.size());
@@ -84,7 +78,7 @@ RecordedSeries read_recorded_series(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_fields(line);
     if (cells.size() != header.size())
       throw ConfigError(file.string(), line_no, "", std::to_string(cells.size()),
                         "expected " + std::to_string(header.size()) + " columns");
