@@ -7,7 +7,7 @@ Work   : parses each translation unit with libclang (Debian python3-clang-14) an
          counts McCabe's cyclomatic complexity: 1 + if, for, range-for, while, do, case, catch,
          ?: and each && / || (lambdas count towards the function that contains them, as lizard does)
          and the function's length in lines (first to last line of its definition).
-         Also: every .cpp/.hpp under the first directory (src) at most --max-file-lines (350) long.
+         Also: every .cpp/.hpp under the checked directories at most --max-file-lines (350) long.
 Output : one line per function or file over a limit ("file:line: name: complexity N > 15" / "lines N > 60"),
          exit 1 when there is any, 0 otherwise; --all prints every function.
 Why a script: clang-tidy's readability-function-size counts branches, not cyclomatic complexity, and
@@ -163,7 +163,7 @@ def main():
     ap.add_argument("--all", action="store_true", help="print every function, not only those over a limit")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--source", help="measure this one file (c++20, no include paths) instead of the build's")
-    ap.add_argument("--max-file-lines", type=int, default=350, help="for every .cpp/.hpp under the first dir")
+    ap.add_argument("--max-file-lines", type=int, default=350, help="for every .cpp/.hpp under the dirs")
     ap.add_argument("dirs", nargs="*", default=["src", "hw/src"])
     opt = ap.parse_args()
     cwd = os.getcwd()
@@ -178,7 +178,7 @@ def main():
         return 2
     else:
         entries = load_entries(build_dir, roots)
-    over = long_files(roots[0], opt.max_file_lines, cwd) if not opt.source else 0
+    over = 0 if opt.source else sum(long_files(r, opt.max_file_lines, cwd) for r in roots)
     functions = {}
     with ProcessPoolExecutor(max_workers=opt.jobs) as pool:
         for result in pool.map(measure_file, [(e, roots) for e in entries]):
