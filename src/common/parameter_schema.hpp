@@ -85,7 +85,7 @@ template <class Config, auto... Members>
 Parameter<Config> field(Spec spec, std::function<std::vector<std::size_t>(const Config&)> sizes = {}) {
   using T = std::remove_cvref_t<decltype(detail::member<Members...>(std::declval<Config&>()))>;
   Parameter<Config> p;
-  p.spec = spec;
+  p.spec = std::move(spec);
   if constexpr (std::is_same_v<T, std::vector<double>>) {
     p.shape = Shape::List;
     p.get = [](const Config& c) { return detail::member<Members...>(c); };
@@ -106,7 +106,7 @@ template <class Config, auto... Members>
 Parameter<Config> per_joint_field(Spec spec, std::function<bool(std::size_t)> applies = {}) {
   using T = std::remove_cvref_t<decltype(detail::member<Members...>(std::declval<Config&>()[0]))>;
   Parameter<Config> p;
-  p.spec = spec;
+  p.spec = std::move(spec);
   p.type = detail::type_of<T>();
   p.shape = Shape::PerJoint;
   if (applies) p.applies = std::move(applies);

@@ -38,6 +38,7 @@ std::string markdown_table(const Schema<Config>& schema, const Config& values,
                            const std::vector<TableColumn<Config>>& extra = {}, std::string_view filter = {}) {
   using table_detail::add_cell;
   std::vector<std::string> headings;
+  headings.reserve(extra.size());
   for (const auto& c : extra) headings.push_back(c.heading);
   std::string out = table_detail::header(schema.joint_labels(), headings);
   for (const Parameter<Config>& p : schema.parameters()) {

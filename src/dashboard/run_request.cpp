@@ -25,7 +25,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::size_t kMaxCaseText = 32 * 1024;
+constexpr std::size_t kMaxCaseText = std::size_t{32} * 1024;
 constexpr std::size_t kMaxParameters = 200;
 
 // The paper's parameters the page shows per joint (section 4, Table 2) and the PID gains.
@@ -50,7 +50,7 @@ bool plain_name(const std::string& s) {
 
 fs::path case_path(const ServeDirs& dirs, const std::string& name) {
   if (!plain_name(name)) throw RequestError("case", "case must be a name of 1..64 letters, digits, '_' or '-'");
-  const fs::path p = dirs.cases / (name + ".yaml");
+  fs::path p = dirs.cases / (name + ".yaml");
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) throw RequestError("case", "no case file " + p.string());
   return p;
@@ -133,7 +133,7 @@ std::string rebase(YAML::Node& root, const fs::path& case_dir) {
         fs::path p = root["model"][key].as<std::string>();
         if (p.is_relative()) root["model"][key] = (case_dir / p).lexically_normal().string();
       }
-  const std::string from = root["initial_state_from"].IsScalar() ? root["initial_state_from"].as<std::string>() : "";
+  std::string from = root["initial_state_from"].IsScalar() ? root["initial_state_from"].as<std::string>() : "";
   root.remove("initial_state_from");
   return from;
 }
@@ -142,7 +142,7 @@ std::string free_id(const ServeDirs& dirs, const std::string& case_name, int ser
   for (int n = std::max(1, serial);; ++n) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%04d", n);
-    const std::string id = case_name + "-" + buf;
+    std::string id = case_name + "-" + buf;
     std::error_code ec;
     if (!fs::exists(dirs.runs / id, ec) && !fs::exists(dirs.runs / (id + ".case.yaml"), ec)) return id;
   }

@@ -75,7 +75,9 @@ OverrideParameter override_parameter(const std::string& key);
 /// case, a VALUE that is not YAML).
 void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocument document,
                      const YAML::Node& case_tree);
-inline void apply_overrides(YAML::Node case_tree, const Overrides& overrides) {
+/// The overrides of the case document itself. A const reference all the same: the copy made for
+/// `tree` shares the node, so the edit reaches the caller's tree.
+inline void apply_overrides(const YAML::Node& case_tree, const Overrides& overrides) {
   apply_overrides(case_tree, overrides, OverrideDocument::Case, case_tree);
 }
 
