@@ -16,8 +16,11 @@ namespace {
 
 // Unknown fields are refused, not ignored: a misspelt field must not pass silently.
 std::string unknown_field(const json& obj, std::initializer_list<const char*> allowed) {
-  for (const auto& [key, value] : obj.items())
+  // item.key(), not a structured binding: clang 14 (the sanitize preset) cannot capture one in a lambda.
+  for (const auto& item : obj.items()) {
+    const std::string& key = item.key();
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) return key;
+  }
   return {};
 }
 

@@ -199,7 +199,7 @@ CaseConfig read_case(const YamlNode& root, const fs::path& yaml) {
 CaseConfig load_case(const fs::path& yaml, const Overrides& overrides) {
   const YamlNode root = YamlNode::load_file(yaml.string());
   if (overrides.empty()) return read_case(root, yaml);
-  const YAML::Node tree = root.raw();  // shares root's nodes: the edits are what read_case sees
+  const YAML::Node& tree = root.raw();  // root's nodes: apply_overrides' copy shares them, so read_case sees the edits
   if (!tree.IsMap()) throw root.error("a case file must be a mapping");
   apply_overrides(tree, overrides);
   try {
@@ -215,7 +215,7 @@ model::ActuatorSet load_case_actuators(const CaseConfig& cfg) {
   const YamlNode root = YamlNode::load_file(cfg.actuators.string());
   if (cfg.overrides.empty()) return model::read_actuators(root);
   // controllers.<name> overrides are not consulted here: the case document is not needed.
-  const YAML::Node tree = root.raw();
+  const YAML::Node& tree = root.raw();
   const YAML::Node no_case;
   apply_overrides(tree, cfg.overrides, OverrideDocument::Actuators, no_case);
   try {

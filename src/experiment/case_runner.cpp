@@ -84,7 +84,8 @@ std::string rms_summary(const std::string& case_name, const CycleRecord& rec) {
 
 /// `p` as it will read once the staging tree holding it is published (RunOptions).
 std::string published(const RunOptions& opt, const fs::path& p) {
-  const std::string s = p.string(), root = opt.staged_root.string();
+  std::string s = p.string();
+  const std::string root = opt.staged_root.string();
   if (root.empty() || s.compare(0, root.size(), root) != 0) return s;
   return opt.published_root.string() + s.substr(root.size());
 }

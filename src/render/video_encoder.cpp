@@ -43,6 +43,7 @@ void encode_mp4(const std::filesystem::path& frames_dir, double frame_rate, cons
       "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-threads", "1", "-fflags",
       "+bitexact", "-flags:v", "+bitexact", "-map_metadata", "-1", tmp.string()};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
