@@ -49,7 +49,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-foreach(layer common control kinematics trajectory model plant experiment export identify sweep render dashboard app)
+foreach(layer common control kinematics trajectory model plant experiment export identify sweep render telemetry dashboard app)
   add_subdirectory(src/${layer})
 endforeach()
 

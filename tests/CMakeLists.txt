@@ -7,7 +7,7 @@ include(GoogleTest)
 # return before their slow part (labels simulation, regression, hil, package); sweep (whole cases,
 # a Slurm cluster), export (whole runs), dashboard (node and chromium), lint (source checks), results
 # (the committed CSVs), package and python (an installed prefix) are left out.
-set(_test_layers control kinematics trajectory model plant experiment identify render app fuzz)
+set(_test_layers control kinematics trajectory model plant experiment identify render telemetry app fuzz)
 if(NOT ARMBENCH_FAST_TESTS_ONLY)
   list(APPEND _test_layers export sweep dashboard lint results package python)
 endif()

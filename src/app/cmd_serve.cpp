@@ -2,12 +2,11 @@
 #include <iostream>
 #include <memory>
 
-#include <boost/asio/ip/address.hpp>
-
 #include "app/case_pictures.hpp"
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 #include "dashboard/serve.hpp"
+#include "telemetry/exposure.hpp"
 #include "experiment/cli_support.hpp"
 
 #ifndef ARMBENCH_SOURCE_DIR
@@ -31,12 +30,8 @@ struct ServeArgs {
 
 // A usage error (exit 1) for a bind or token that would expose the simulator unprotected.
 void check_exposure(const ServeArgs& a) {
-  boost::system::error_code ec;
-  const auto address = boost::asio::ip::make_address(a.bind, ec);
-  if (ec) throw experiment::UsageError("--bind '" + a.bind + "' is not an IP address");
-  if (!address.is_loopback() && a.token.empty())
-    throw experiment::UsageError("--bind " + a.bind + " is reachable from other machines: give --token");
-  if (!a.token.empty() && a.token.size() < 16) throw experiment::UsageError("--token must be at least 16 characters");
+  if (const std::string error = telemetry::exposure_error(a.bind, a.token); !error.empty())
+    throw experiment::UsageError(error);
 }
 
 std::function<int()> setup_serve(CLI::App& root) {

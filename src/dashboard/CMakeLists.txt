@@ -1,20 +1,16 @@
-# armbench_dashboard: `armbench serve`, the live dashboard (HTTP, the Foxglove WebSocket
-# protocol, the run manager) on Boost.Beast (header-only, Debian libboost-dev). Uses the
-# simulator runner through its monitor (experiment/run_monitor.hpp); nothing below depends on it.
-find_package(Boost 1.74 REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# armbench_dashboard: `armbench serve`, the live dashboard: its HTTP API (http_routes), the run
+# manager and the paced runs it publishes (live_publisher, record_sample). The protocol server
+# (Foxglove channels, sessions, stream hub, HTTP/WebSocket server, static files) is
+# armbench_telemetry (src/telemetry), shared with armbench-rt --telemetry. Uses the simulator
+# runner through its monitor (experiment/run_monitor.hpp).
 add_library(armbench_dashboard STATIC
-  foxglove_channels.cpp
-  foxglove_session.cpp
   http_routes.cpp
-  http_server.cpp
   live_publisher.cpp
+  record_sample.cpp
   run_manager.cpp
   run_request.cpp
-  serve.cpp
-  static_files.cpp
-  stream_hub.cpp)
+  serve.cpp)
 target_include_directories(armbench_dashboard PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(armbench_dashboard
-  PUBLIC armbench_experiment Boost::headers nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC armbench_telemetry armbench_experiment
   PRIVATE armbench_warnings)

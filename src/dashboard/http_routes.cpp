@@ -1,20 +1,14 @@
 #include "dashboard/http_routes.hpp"
 
-#include <fstream>
-#include <sstream>
-
-#include "dashboard/static_files.hpp"
 
 namespace armbench::dashboard {
 
 namespace http = boost::beast::http;
 using nlohmann::json;
+using telemetry::error_body;
+using telemetry::json_response;
 
 namespace {
-
-json error_body(const std::string& message, const std::string& field = "") {
-  return {{"error", message}, {"field", field}};
-}
 
 std::string query_value(std::string_view query, std::string_view key) {
   std::size_t start = 0;
@@ -42,16 +36,6 @@ void no_fields(const json& body) {
 
 }  // namespace
 
-Response json_response(const Request& req, http::status status, const json& body) {
-  Response res{status, req.version()};
-  res.set(http::field::content_type, "application/json");
-  res.set(http::field::cache_control, "no-store");
-  res.keep_alive(req.keep_alive());
-  res.body() = body.dump();
-  res.prepare_payload();
-  return res;
-}
-
 Response HttpRoutes::handle(const Request& req) const {
   const std::string_view target(req.target().data(), req.target().size());
   const std::size_t q = target.find('?');
@@ -61,8 +45,8 @@ Response HttpRoutes::handle(const Request& req) const {
     if (path.substr(0, 5) == "/api/") return api(req, path, query);
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return json_response(req, http::status::method_not_allowed, error_body("only GET and HEAD serve files"));
-    if (path.substr(0, 6) == "/runs/") return file(req, dirs_.runs, path.substr(5));
-    return file(req, dirs_.static_files, path);
+    if (path.substr(0, 6) == "/runs/") return telemetry::file_response(req, dirs_.runs, path.substr(5));
+    return telemetry::file_response(req, dirs_.static_files, path);
   } catch (const RequestError& e) {
     return json_response(req, http::status::bad_request, error_body(e.what(), e.field()));
   } catch (const Busy& e) {
@@ -117,21 +101,6 @@ Response HttpRoutes::post(const Request& req, std::string_view path) const {
   if (!ok) return json_response(req, http::status::conflict, nothing_runs);
   runs_.publish_status();
   return json_response(req, http::status::ok, runs_.status());
-}
-
-Response HttpRoutes::file(const Request& req, const std::filesystem::path& root, std::string_view path) const {
-  const std::optional<std::filesystem::path> f = resolve_static(root, path);
-  if (!f) return json_response(req, http::status::not_found, error_body("not found"));
-  std::ifstream in(*f, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  Response res{http::status::ok, req.version()};
-  res.set(http::field::content_type, std::string(mime_type(*f)));
-  res.set("X-Content-Type-Options", "nosniff");
-  res.keep_alive(req.keep_alive());
-  if (req.method() != http::verb::head) res.body() = content.str();
-  res.prepare_payload();
-  return res;
 }
 
 }  // namespace armbench::dashboard

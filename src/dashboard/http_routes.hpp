@@ -13,15 +13,14 @@
 //   GET  /<file>                  the static directory (the bundled page)
 // Bodies of POST must be JSON objects (or empty for pause/resume/stop) without unknown fields;
 // malformed JSON is 400. Anything else: 404 / 405.
-#include <boost/beast/http.hpp>
-
 #include "dashboard/run_manager.hpp"
 #include "dashboard/run_request.hpp"
+#include "telemetry/http_response.hpp"
 
 namespace armbench::dashboard {
 
-using Request = boost::beast::http::request<boost::beast::http::string_body>;
-using Response = boost::beast::http::response<boost::beast::http::string_body>;
+using telemetry::Request;
+using telemetry::Response;
 
 class HttpRoutes {
  public:
@@ -31,13 +30,9 @@ class HttpRoutes {
  private:
   Response api(const Request& req, std::string_view path, std::string_view query) const;
   Response post(const Request& req, std::string_view path) const;
-  Response file(const Request& req, const std::filesystem::path& root, std::string_view path) const;
 
   ServeDirs dirs_;
   RunManager& runs_;
 };
-
-/// A response of `status` with a JSON body.
-Response json_response(const Request& req, boost::beast::http::status status, const nlohmann::json& body);
 
 }  // namespace armbench::dashboard

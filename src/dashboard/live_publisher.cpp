@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dashboard/foxglove_channels.hpp"
+#include "dashboard/record_sample.hpp"
+#include "telemetry/live_payloads.hpp"
 
 namespace armbench::dashboard {
 
@@ -13,7 +14,7 @@ constexpr auto kMaxLag = std::chrono::milliseconds(200);
 constexpr std::uint64_t kTickEvery = 100;  // published samples between status ticks (0.5 s at 200 Hz)
 }  // namespace
 
-LivePublisher::LivePublisher(StreamHub& hub, double speed, double sample_period_s, std::uint64_t epoch_ns,
+LivePublisher::LivePublisher(telemetry::StreamHub& hub, double speed, double sample_period_s, std::uint64_t epoch_ns,
                              std::function<void()> on_tick)
     : hub_(hub), period_(sample_period_s), epoch_ns_(epoch_ns), on_tick_(std::move(on_tick)), speed_(speed) {}
 
@@ -49,10 +50,12 @@ bool LivePublisher::on_sample(const experiment::CycleRecord& rec, std::size_t sa
 
 void LivePublisher::publish(const experiment::CycleRecord& rec, std::size_t n, double simulated_s) {
   const std::uint64_t ts = epoch_ns_ + static_cast<std::uint64_t>(std::llround(simulated_s * 1e9));
-  hub_.publish(Channel::joint_states, ts, joint_states_payload(rec, n));
-  hub_.publish(Channel::tracking_error, ts, tracking_error_payload(rec, n));
-  hub_.publish(Channel::control_voltage, ts, control_voltage_payload(rec, n));
-  hub_.publish(Channel::tool_pose, ts, tool_pose_payload(rec, n));
+  using telemetry::Channel;
+  const telemetry::LiveSample s = live_sample(rec, n);
+  hub_.publish(Channel::joint_states, ts, telemetry::joint_states_payload(s));
+  hub_.publish(Channel::tracking_error, ts, telemetry::tracking_error_payload(s));
+  hub_.publish(Channel::control_voltage, ts, telemetry::control_voltage_payload(s));
+  hub_.publish(Channel::tool_pose, ts, telemetry::tool_pose_payload(s));
 }
 
 void LivePublisher::on_cycle(const experiment::CycleRecord& rec, const std::vector<experiment::MetricsRow>& rows) {
@@ -61,7 +64,8 @@ void LivePublisher::on_cycle(const experiment::CycleRecord& rec, const std::vect
     std::lock_guard<std::mutex> lock(mutex_);
     ts += static_cast<std::uint64_t>(std::llround(clocks_[rec.controller].simulated_s * 1e9));
   }
-  hub_.publish(Channel::cycle_metrics, ts, cycle_metrics_payload(rec, rows));
+  hub_.publish(telemetry::Channel::cycle_metrics, ts,
+               telemetry::cycle_metrics_payload(rec.controller, rec.cycle, rows));
   if (on_tick_) on_tick_();
 }
 

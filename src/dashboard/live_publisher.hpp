@@ -21,7 +21,7 @@
 #include <mutex>
 #include <string>
 
-#include "dashboard/stream_hub.hpp"
+#include "telemetry/stream_hub.hpp"
 #include "experiment/run_monitor.hpp"
 
 namespace armbench::dashboard {
@@ -30,7 +30,7 @@ inline constexpr double kMaxSpeed = 1000.0;
 
 class LivePublisher final : public experiment::RunMonitor {
  public:
-  LivePublisher(StreamHub& hub, double speed, double sample_period_s, std::uint64_t epoch_ns,
+  LivePublisher(telemetry::StreamHub& hub, double speed, double sample_period_s, std::uint64_t epoch_ns,
                 std::function<void()> on_tick);
 
   bool on_sample(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) override;
@@ -54,7 +54,7 @@ class LivePublisher final : public experiment::RunMonitor {
   static std::size_t stream_step(double speed);
   void publish(const experiment::CycleRecord& rec, std::size_t samples_per_cycle, double simulated_s);
 
-  StreamHub& hub_;
+  telemetry::StreamHub& hub_;
   double period_;
   std::uint64_t epoch_ns_;
   std::function<void()> on_tick_;

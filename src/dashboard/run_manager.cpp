@@ -9,7 +9,7 @@ namespace armbench::dashboard {
 
 using nlohmann::json;
 
-RunManager::RunManager(StreamHub& hub, BeforePublish before_publish)
+RunManager::RunManager(telemetry::StreamHub& hub, BeforePublish before_publish)
     : hub_(hub), before_publish_(std::move(before_publish)) {}
 
 RunManager::~RunManager() {
@@ -157,7 +157,7 @@ void RunManager::publish_status() {
   const auto now = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
           .count());
-  hub_.publish(Channel::run_status, now, status().dump());
+  hub_.publish(telemetry::Channel::run_status, now, status().dump());
 }
 
 }  // namespace armbench::dashboard

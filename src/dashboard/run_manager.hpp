@@ -23,7 +23,7 @@
 
 #include "dashboard/live_publisher.hpp"
 #include "dashboard/run_request.hpp"
-#include "dashboard/stream_hub.hpp"
+#include "telemetry/stream_hub.hpp"
 
 namespace armbench::dashboard {
 
@@ -36,7 +36,7 @@ class RunManager {
  public:
   using BeforePublish =
       std::function<void(const std::filesystem::path& case_file, const std::filesystem::path& staged)>;
-  RunManager(StreamHub& hub, BeforePublish before_publish);
+  RunManager(telemetry::StreamHub& hub, BeforePublish before_publish);
   ~RunManager();  ///< stops a run in progress (its completed cycles are written) and waits for it
   RunManager(const RunManager&) = delete;
   RunManager& operator=(const RunManager&) = delete;
@@ -62,7 +62,7 @@ class RunManager {
   void run(RunPlan plan);
   nlohmann::json status_locked() const;
 
-  StreamHub& hub_;
+  telemetry::StreamHub& hub_;
   BeforePublish before_publish_;
   mutable std::mutex mutex_;
   std::thread thread_;

@@ -1,6 +1,6 @@
-// armbench serve's parts without a network: which files are served (path traversal refused), the
-// Foxglove framing and channel schemas, and the run request's validation (the parameter schema's
-// message for a bad value, nothing written, unknown fields refused).
+// armbench serve's parts without a network: a record's live sample, and the run request's
+// validation (the parameter schema's message for a bad value, nothing written, unknown fields
+// refused). The protocol parts (files, framing, schemas) are tested in tests/telemetry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,10 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "../experiment/test_support.hpp"
-#include "dashboard/foxglove_channels.hpp"
+#include "dashboard/record_sample.hpp"
+#include "telemetry/live_payloads.hpp"
 #include "dashboard/run_request.hpp"
-#include "dashboard/static_files.hpp"
 #include "experiment/case_config.hpp"
+#include "experiment/reference.hpp"
 
 namespace armbench::dashboard {
 namespace {
@@ -22,45 +23,7 @@ using experiment::testing::source_dir;
 using experiment::testing::write_text;
 using nlohmann::json;
 
-TEST(StaticFiles, ServesFilesUnderTheRootAndNothingOutside) {
-  const fs::path dir = scratch("static_files");
-  write_text(dir / "root/index.html", "<html>");
-  write_text(dir / "root/sub/a b.js", "x");
-  write_text(dir / "root/.hidden", "secret");
-  write_text(dir / "secret.txt", "outside");
-  fs::create_symlink(dir / "secret.txt", dir / "root/link.txt");
-  const fs::path root = dir / "root";
-  EXPECT_EQ(resolve_static(root, "/"), fs::canonical(root / "index.html"));
-  EXPECT_EQ(resolve_static(root, "/sub/a%20b.js"), fs::canonical(root / "sub/a b.js"));
-  for (const char* bad : {"/../secret.txt", "/sub/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt",
-                          "/link.txt", "/.hidden", "/sub/%00", "/sub\\..\\..\\secret.txt", "/%zz", "/%2", "secret.txt",
-                          "//etc/passwd", "/nonexistent", "/sub"})
-    EXPECT_EQ(resolve_static(root, bad), std::nullopt) << bad;
-  EXPECT_EQ(mime_type("app.js"), "application/javascript");
-}
-
-TEST(Foxglove, MessageDataFrameIsOpcodeThenLittleEndianIdAndTimestamp) {
-  const auto h = message_data_header(0x04030201u, 0x0c0b0a0908070605ull);
-  const std::array<std::uint8_t, 13> expected{0x01, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
-  EXPECT_EQ(h, expected);
-}
-
-TEST(Foxglove, AdvertisesEveryChannelWithJsonEncodingAndAJsonSchema) {
-  const json a = advertise();
-  EXPECT_EQ(a["op"], "advertise");
-  ASSERT_EQ(a["channels"].size(), kChannelCount);
-  for (const json& c : a["channels"]) {
-    EXPECT_EQ(c["encoding"], "json");
-    EXPECT_EQ(c["schemaEncoding"], "jsonschema");
-    const json schema = json::parse(c["schema"].get<std::string>());
-    EXPECT_EQ(schema["type"], "object");
-    EXPECT_TRUE(is_channel(c["id"].get<std::uint32_t>()));
-  }
-  EXPECT_FALSE(is_channel(0));
-  EXPECT_FALSE(is_channel(kChannelCount + 1));
-}
-
-TEST(Foxglove, PayloadsCarryEveryRequiredFieldOfTheirSchema) {
+TEST(RecordSample, TheLastSampleOfARecordWithItsErrorAndForwardKinematicsToolPoints) {
   experiment::CycleRecord rec;
   rec.controller = "sofc";
   rec.cycle = 2;
@@ -68,19 +31,18 @@ TEST(Foxglove, PayloadsCarryEveryRequiredFieldOfTheirSchema) {
   rec.reference = {{}, {1, 2, 3, 4, 5, 6}};
   rec.measured = {{}, {1, 1, 1, 1, 1, 1}};
   rec.command = rec.fuzzy = rec.network = rec.measured;
-  const std::vector<std::pair<Channel, std::string>> payloads = {
-      {Channel::joint_states, joint_states_payload(rec, 10)},
-      {Channel::tracking_error, tracking_error_payload(rec, 10)},
-      {Channel::control_voltage, control_voltage_payload(rec, 10)},
-      {Channel::tool_pose, tool_pose_payload(rec, 10)}};
-  for (const auto& [channel, text] : payloads) {
-    const json schema = json::parse(channels()[static_cast<std::size_t>(channel) - 1].schema);
-    const json payload = json::parse(text);
-    for (const json& field : schema["required"]) EXPECT_TRUE(payload.contains(field.get<std::string>())) << text;
-    EXPECT_EQ(payload["k"], 1);
-    EXPECT_EQ(payload["samples"], 10);
-  }
-  EXPECT_EQ(json::parse(tracking_error_payload(rec, 10))["error"][5], 5.0);  // e = theta_r - theta_y
+  const telemetry::LiveSample s = live_sample(rec, 10);
+  EXPECT_EQ(s.controller_name(), "sofc");
+  EXPECT_EQ(s.cycle, 2);
+  EXPECT_EQ(s.k, 1u);
+  EXPECT_EQ(s.samples, 10u);
+  EXPECT_EQ(s.t, 0.005);
+  EXPECT_EQ(json::parse(telemetry::tracking_error_payload(s))["error"][5], 5.0);  // e = theta_r - theta_y
+  // Case 1 records no tool point: both come from forward kinematics of the joints.
+  ASSERT_TRUE(s.has_tool);
+  EXPECT_EQ(s.tool_reference, experiment::tool_point_mm(rec.reference.back()));
+  EXPECT_EQ(s.tool_measured, experiment::tool_point_mm(rec.measured.back()));
+  EXPECT_NE(s.tool_reference, s.tool_measured);
 }
 
 ServeDirs dirs(const fs::path& runs) {

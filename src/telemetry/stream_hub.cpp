@@ -1,8 +1,8 @@
-#include "dashboard/stream_hub.hpp"
+#include "telemetry/stream_hub.hpp"
 
 #include <algorithm>
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 std::vector<std::shared_ptr<StreamClient>> StreamHub::live_clients() const {
   std::vector<std::shared_ptr<StreamClient>> live;
@@ -30,4 +30,4 @@ void StreamHub::publish(Channel channel, std::uint64_t timestamp_ns, std::string
 
 std::size_t StreamHub::clients() const { return live_clients().size(); }
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

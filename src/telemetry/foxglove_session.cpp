@@ -1,11 +1,11 @@
-#include "dashboard/foxglove_session.hpp"
+#include "telemetry/foxglove_session.hpp"
 
 #include <algorithm>
 #include <array>
 
 #include <boost/asio/post.hpp>
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 namespace beast = boost::beast;
 namespace websocket = beast::websocket;
@@ -25,14 +25,14 @@ bool is_u32(const json& v) { return v.is_number_unsigned() && v.get<std::uint64_
 
 }  // namespace
 
-FoxgloveSession::FoxgloveSession(net::ip::tcp::socket&& socket, StreamHub& hub, std::string session_id)
-    : ws_(std::move(socket)), hub_(hub), session_id_(std::move(session_id)) {}
+FoxgloveSession::FoxgloveSession(net::ip::tcp::socket&& socket, StreamHub& hub, ServerIdentity identity)
+    : ws_(std::move(socket)), hub_(hub), identity_(std::move(identity)) {}
 
 void FoxgloveSession::start(beast::http::request<beast::http::string_body> request) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
+  ws_.set_option(websocket::stream_base::decorator([name = identity_.name](websocket::response_type& res) {
     res.set(beast::http::field::sec_websocket_protocol, std::string(kSubprotocol));
-    res.set(beast::http::field::server, "armbench serve");
+    res.set(beast::http::field::server, name);
   }));
   ws_.read_message_max(kMaxMessageBytes);
   ws_.async_accept(request, beast::bind_front_handler(&FoxgloveSession::on_accept, shared_from_this()));
@@ -44,7 +44,7 @@ void FoxgloveSession::on_accept(beast::error_code ec) {
     std::lock_guard<std::mutex> lock(mutex_);
     open_ = true;
   }
-  send_text(server_info(session_id_, 200.0));
+  send_text(server_info(identity_.name, identity_.session_id, identity_.max_stream_rate_hz));
   send_text(advertise());
   if (!hub_.add(shared_from_this())) {
     send_text(status_message(2, "too many clients; closing"));
@@ -197,4 +197,4 @@ void FoxgloveSession::flush() {
   ws_.async_write(frame, std::move(done));
 }
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "dashboard/foxglove_channels.hpp"
+#include "telemetry/foxglove_channels.hpp"
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 class StreamClient {
  public:
@@ -49,4 +49,4 @@ class StreamHub {
   std::atomic<std::uint64_t> dropped_{0};
 };
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

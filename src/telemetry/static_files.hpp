@@ -12,9 +12,9 @@
 #include <optional>
 #include <string_view>
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 std::optional<std::filesystem::path> resolve_static(const std::filesystem::path& root, std::string_view url_path);
 std::string_view mime_type(const std::filesystem::path& file);
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

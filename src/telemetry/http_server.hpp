@@ -1,33 +1,36 @@
 #pragma once
-// The listening side of armbench serve on Boost.Beast: accepts TCP connections, reads HTTP
-// requests (bounded: kMaxHeaderBytes of header, kMaxBodyBytes of body, 30 s to send one),
-// checks the token, and either answers through HttpRoutes or upgrades the connection to a
-// Foxglove WebSocket session.
+// The listening side of a telemetry server (armbench serve, armbench-rt --telemetry) on
+// Boost.Beast: accepts TCP connections, reads HTTP requests (bounded: kMaxHeaderBytes of header,
+// kMaxBodyBytes of body, 30 s to send one), checks the token, and either answers through the
+// program's handler or upgrades the connection to a Foxglove WebSocket session.
 //
-// Inputs : the endpoint, the token ("" when not required: loopback only, cmd_serve.cpp), the
-//          routes and the stream hub.
+// Inputs : the endpoint, the token ("" when not required: loopback only, check_exposure()), the
+//          handler of every non-upgrade request (called on the server's thread; it must not
+//          throw: http_response.hpp), the stream hub and the identity serverInfo gives.
 // Token  : when set, every request carries it as "Authorization: Bearer <token>" or as the query
 //          parameter token=<token> (browsers cannot set headers on a WebSocket); otherwise 401.
 // Upgrade: only with the subprotocol foxglove.websocket.v1 offered (else 400).
+#include <functional>
 #include <memory>
 #include <string>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
-#include "dashboard/http_routes.hpp"
-#include "dashboard/stream_hub.hpp"
+#include "telemetry/foxglove_session.hpp"
+#include "telemetry/http_response.hpp"
+#include "telemetry/stream_hub.hpp"
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 inline constexpr std::size_t kMaxHeaderBytes = 8 * 1024;
 inline constexpr std::size_t kMaxBodyBytes = 64 * 1024;
 
 struct ServerContext {
-  const HttpRoutes& routes;
+  std::function<Response(const Request&)> handler;
   StreamHub& hub;
   std::string token;
-  std::string session_id;
+  ServerIdentity identity;
 };
 
 class HttpServer {
@@ -44,4 +47,4 @@ class HttpServer {
   std::shared_ptr<ServerContext> context_;
 };
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

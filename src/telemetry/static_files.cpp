@@ -1,10 +1,10 @@
-#include "dashboard/static_files.hpp"
+#include "telemetry/static_files.hpp"
 
 #include <algorithm>
 #include <string>
 #include <system_error>
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 namespace fs = std::filesystem;
 
@@ -87,4 +87,4 @@ std::string_view mime_type(const fs::path& file) {
   return "application/octet-stream";
 }
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

@@ -1,5 +1,5 @@
 #pragma once
-// One WebSocket client of armbench serve, speaking the Foxglove WebSocket protocol v1 as a server
+// One WebSocket client of a telemetry server (armbench serve, armbench-rt --telemetry), speaking the Foxglove WebSocket protocol v1 as a server
 // (foxglove_channels.hpp) over Boost.Beast.
 //
 // Inputs : the upgraded TCP socket and its HTTP upgrade request (the HTTP session checked the
@@ -24,15 +24,22 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "dashboard/stream_hub.hpp"
+#include "telemetry/stream_hub.hpp"
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
 
+/// What serverInfo tells a client about the server.
+struct ServerIdentity {
+  std::string name;  ///< "armbench serve", "armbench-rt"
+  std::string session_id;
+  double max_stream_rate_hz = 200.0;
+};
+
 class FoxgloveSession final : public StreamClient, public std::enable_shared_from_this<FoxgloveSession> {
  public:
-  FoxgloveSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, std::string session_id);
+  FoxgloveSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerIdentity identity);
   /// Completes the handshake for `request` and starts reading.
   void start(boost::beast::http::request<boost::beast::http::string_body> request);
   void deliver(Channel channel, std::uint64_t timestamp_ns, const std::shared_ptr<const std::string>& payload) override;
@@ -56,7 +63,7 @@ class FoxgloveSession final : public StreamClient, public std::enable_shared_fro
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   StreamHub& hub_;
-  std::string session_id_;
+  ServerIdentity identity_;
   boost::beast::flat_buffer buffer_;
   std::mutex mutex_;  // guards everything below
   std::deque<Frame> queue_;
@@ -66,4 +73,4 @@ class FoxgloveSession final : public StreamClient, public std::enable_shared_fro
   std::array<std::uint8_t, 13> header_{};
 };
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

@@ -1,15 +1,16 @@
 #pragma once
-// The channels armbench serve publishes in the Foxglove WebSocket protocol v1
-// (subprotocol "foxglove.websocket.v1"; spec: github.com/foxglove/ws-protocol, docs/spec.md),
-// JSON message encoding, one JSON Schema per channel, and the protocol's framing of them.
+// The channels armbench serve and armbench-rt --telemetry publish in the Foxglove WebSocket
+// protocol v1 (subprotocol "foxglove.websocket.v1"; spec: github.com/foxglove/ws-protocol,
+// docs/spec.md), JSON message encoding, one JSON Schema per channel, and the protocol's framing.
+// The payloads themselves: live_payloads.hpp.
 //
-// Inputs : a run's samples (experiment::CycleRecord) and metrics rows, a subscription id and a
-//          timestamp (ns).
-// Outputs: the serverInfo and advertise messages (text), the channel payloads (JSON text) and the
-//          binary Message Data frame: opcode 0x01, uint32 subscription id, uint64 timestamp (ns),
-//          both little-endian, then the payload.
+// Inputs : the server's name and session id, a subscription id and a timestamp (ns).
+// Outputs: the serverInfo and advertise messages (JSON) and the binary Message Data frame header:
+//          opcode 0x01, uint32 subscription id, uint64 timestamp (ns), both little-endian, then
+//          the payload.
 // Units  : controller units at the boundary (mm for J1, degrees for J2..J6), volts, seconds; tool
 //          point in mm. Every payload names its controller and cycle (several run side by side).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -17,10 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiment/cycle_record.hpp"
-#include "experiment/metrics.hpp"
-
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 inline constexpr std::string_view kSubprotocol = "foxglove.websocket.v1";
 
@@ -43,18 +41,12 @@ struct ChannelInfo {
 const std::vector<ChannelInfo>& channels();
 bool is_channel(std::uint32_t id);
 
-nlohmann::json server_info(const std::string& session_id, double max_stream_rate_hz);
+/// `name`: what the server calls itself ("armbench serve", "armbench-rt").
+nlohmann::json server_info(const std::string& name, const std::string& session_id, double max_stream_rate_hz);
 nlohmann::json advertise();
 nlohmann::json status_message(int level, const std::string& message);  ///< 0 info, 1 warning, 2 error
-
-/// The live channels of sample rec.size() - 1 (the last recorded) of a cycle of `samples_per_cycle`.
-std::string joint_states_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle);
-std::string tracking_error_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle);
-std::string control_voltage_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle);
-std::string tool_pose_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle);
-std::string cycle_metrics_payload(const experiment::CycleRecord& rec, const std::vector<experiment::MetricsRow>& rows);
 
 /// The 13-byte header of a Message Data frame (the payload follows it).
 std::array<std::uint8_t, 13> message_data_header(std::uint32_t subscription_id, std::uint64_t timestamp_ns);
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

@@ -1,4 +1,4 @@
-#include "dashboard/http_server.hpp"
+#include "telemetry/http_server.hpp"
 
 #include <chrono>
 #include <optional>
@@ -7,9 +7,9 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "dashboard/foxglove_session.hpp"
+#include "telemetry/foxglove_session.hpp"
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 namespace beast = boost::beast;
 namespace http = beast::http;
@@ -93,7 +93,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (!authorized(req, context_->token))
       return send(plain_error(req.version(), http::status::unauthorized, "a token is required (Bearer or ?token=)"));
     if (beast::websocket::is_upgrade(req)) return upgrade(std::move(req));
-    send(context_->routes.handle(req));
+    send(context_->handler(req));
   }
 
   void upgrade(Request req) {
@@ -101,7 +101,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return send(plain_error(req.version(), http::status::bad_request,
                               "WebSocket clients must offer the subprotocol foxglove.websocket.v1"));
     stream_.expires_never();
-    std::make_shared<FoxgloveSession>(stream_.release_socket(), context_->hub, context_->session_id)
+    std::make_shared<FoxgloveSession>(stream_.release_socket(), context_->hub, context_->identity)
         ->start(std::move(req));
   }
 
@@ -151,4 +151,4 @@ void HttpServer::accept() {
   });
 }
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry

@@ -1,11 +1,10 @@
-#include "dashboard/foxglove_channels.hpp"
+#include "telemetry/foxglove_channels.hpp"
 
 #include <array>
 
 #include "common/robot_layout.hpp"
-#include "experiment/reference.hpp"
 
-namespace armbench::dashboard {
+namespace armbench::telemetry {
 
 namespace {
 
@@ -66,7 +65,7 @@ json status_schema() {
           {"title", "armbench.RunStatus"},
           {"type", "object"},
           {"properties",
-           {{"state", {{"enum", {"idle", "running", "paused", "finished", "stopped", "failed"}}}},
+           {{"state", {{"enum", {"idle", "running", "paused", "finished", "stopped", "tripped", "failed"}}}},
             {"run_id", {{"type", "string"}}},
             {"case", {{"type", "string"}}},
             {"controllers", {{"type", "array"}, {"items", {{"type", "string"}}}}},
@@ -76,6 +75,9 @@ json status_schema() {
             {"wall_s", {{"type", "number"}}},
             {"dropped", {{"type", "integer"}, {"description", "messages dropped for slow clients"}}},
             {"output", {{"type", "string"}}},
+            {"execution_max_us", {{"type", "number"}, {"description", "armbench-rt: longest cycle so far"}}},
+            {"overruns", {{"type", "integer"}, {"description", "armbench-rt: cycles past their deadline"}}},
+            {"ring_dropped", {{"type", "integer"}, {"description", "armbench-rt: samples the full ring dropped"}}},
             {"message", {{"type", "string"}}}}},
           {"required", {"state"}}};
 }
@@ -102,14 +104,6 @@ std::vector<ChannelInfo> make_channels() {
   };
 }
 
-json head(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
-  const std::size_t k = rec.size() - 1;
-  return {
-      {"controller", rec.controller}, {"cycle", rec.cycle}, {"k", k}, {"samples", samples_per_cycle}, {"t", rec.t[k]}};
-}
-
-json point(const experiment::CartesianSample& p) { return {{"x", p[0]}, {"y", p[1]}, {"z", p[2]}}; }
-
 }  // namespace
 
 const std::vector<ChannelInfo>& channels() {
@@ -119,9 +113,9 @@ const std::vector<ChannelInfo>& channels() {
 
 bool is_channel(std::uint32_t id) { return id >= 1 && id <= kChannelCount; }
 
-json server_info(const std::string& session_id, double max_stream_rate_hz) {
+json server_info(const std::string& name, const std::string& session_id, double max_stream_rate_hz) {
   return {{"op", "serverInfo"},
-          {"name", "armbench serve"},
+          {"name", name},
           {"capabilities", json::array()},
           {"metadata", {{"max_stream_rate_hz", std::to_string(max_stream_rate_hz)}, {"units", "mm (J1), deg, V, s"}}},
           {"sessionId", session_id}};
@@ -143,49 +137,6 @@ json status_message(int level, const std::string& message) {
   return {{"op", "status"}, {"level", level}, {"message", message}};
 }
 
-std::string joint_states_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
-  json j = head(rec, samples_per_cycle);
-  j["reference"] = rec.reference.back();
-  j["position"] = rec.measured.back();
-  return j.dump();
-}
-
-std::string tracking_error_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
-  json j = head(rec, samples_per_cycle);
-  experiment::JointSample e{};
-  for (std::size_t i = 0; i < e.size(); ++i) e[i] = rec.reference.back()[i] - rec.measured.back()[i];
-  j["error"] = e;
-  return j.dump();
-}
-
-std::string control_voltage_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
-  json j = head(rec, samples_per_cycle);
-  j["fuzzy"] = rec.fuzzy.back();
-  j["network"] = rec.network.back();
-  j["total"] = rec.command.back();
-  return j.dump();
-}
-
-std::string tool_pose_payload(const experiment::CycleRecord& rec, std::size_t samples_per_cycle) {
-  json j = head(rec, samples_per_cycle);
-  // Joint-space cases (Case 1) record no tool point: forward kinematics of both, as the renderer does.
-  const bool recorded = !rec.tool_measured.empty();
-  j["reference"] = point(recorded ? rec.tool_reference.back() : experiment::tool_point_mm(rec.reference.back()));
-  j["measured"] = point(recorded ? rec.tool_measured.back() : experiment::tool_point_mm(rec.measured.back()));
-  return j.dump();
-}
-
-std::string cycle_metrics_payload(const experiment::CycleRecord& rec, const std::vector<experiment::MetricsRow>& rows) {
-  json list = json::array();
-  for (const experiment::MetricsRow& r : rows)
-    list.push_back({{"channel", r.channel},
-                    {"unit", r.unit},
-                    {"rms_error", r.rms_error},
-                    {"max_abs_error", r.max_abs_error},
-                    {"control_max_abs_V", r.control_max_abs ? json(*r.control_max_abs) : json(nullptr)}});
-  return json{{"controller", rec.controller}, {"cycle", rec.cycle}, {"rows", list}}.dump();
-}
-
 std::array<std::uint8_t, 13> message_data_header(std::uint32_t subscription_id, std::uint64_t timestamp_ns) {
   std::array<std::uint8_t, 13> h{};
   h[0] = 0x01;  // Message Data
@@ -194,4 +145,4 @@ std::array<std::uint8_t, 13> message_data_header(std::uint32_t subscription_id, 
   return h;
 }
 
-}  // namespace armbench::dashboard
+}  // namespace armbench::telemetry
