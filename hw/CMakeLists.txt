@@ -4,7 +4,8 @@
 #   armbench_virtual_pci8136    the vendor C API implemented by the virtual card on the Bullet plant
 #   armbench_rt_core            config, supervisor, timing statistics, real-time setup (no card calls)
 #   armbench_rt_card            hardware seam, signal handlers and emergency 0 V, loop, read-back
-#                               check, self-test, --zero-outputs, case run (calls the C API)
+#                               check, self-test, --zero-outputs, case run (calls the C API), and
+#                               --telemetry (the loop's ring, drained into armbench_telemetry)
 #   armbench-rt                 the program; links the vendor library when ARMBENCH_PCI8136_LIB is
 #                               set, else armbench_virtual_pci8136 (chosen at link time only; each
 #                               brings its pci8136_backend() name, which --version prints)
@@ -81,9 +82,11 @@ add_library(armbench_rt_card STATIC
   src/rt_loop.cpp
   src/self_test.cpp
   src/zero_outputs.cpp
-  src/rt_run.cpp)
+  src/rt_run.cpp
+  src/rt_telemetry.cpp
+  src/sample_publisher.cpp)
 target_link_libraries(armbench_rt_card
-  PUBLIC armbench_rt_core armbench_case armbench_control
+  PUBLIC armbench_rt_core armbench_case armbench_control armbench_telemetry
   PRIVATE armbench_warnings)
 
 add_executable(armbench-rt src/main.cpp)

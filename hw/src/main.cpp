@@ -17,8 +17,10 @@
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
 #include "rt_run.hpp"
+#include "rt_telemetry.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
+#include "telemetry/exposure.hpp"
 #include "zero_outputs.hpp"
 
 #ifndef ARMBENCH_RT_DEFAULT_CONFIG
@@ -36,7 +38,8 @@ struct CliOptions {
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
-  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false;
+  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false;
+  TelemetryOptions live;
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
 
@@ -59,6 +62,13 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--duration", o.duration, "seconds to run: shorter cuts the reference, longer holds its end");
   app.add_option("--rate", o.rate, "control rate in Hz (default: the case's control_rate_hz)");
   app.add_flag("-q,--quiet", o.quiet, "no summary line on success");
+  app.add_flag("--telemetry", o.telemetry,
+               "stream the loop live (Foxglove WebSocket, the channels of armbench serve) at http://BIND:PORT/");
+  app.add_option("--telemetry-port", o.live.port, "TCP port of --telemetry (0: any free one, printed)")
+      ->capture_default_str();
+  app.add_option("--telemetry-bind", o.live.bind, "address of --telemetry (default 127.0.0.1; any other needs --token)")
+      ->capture_default_str();
+  app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
 }
 
 // A usage error of the options that CLI11 cannot express, or "" when the combination is valid.
@@ -68,6 +78,8 @@ std::string usage_error(const CliOptions& o) {
     return std::string(o.self_test ? "--self-test" : "--zero-outputs") + " takes no case file";
   if (!o.self_test && !o.zero_outputs && o.case_file.empty()) return "a case file is required (or --self-test)";
   if (!o.initial_state.empty() && o.fresh) return "--initial-state and --fresh exclude each other";
+  if (o.telemetry && o.case_file.empty()) return "--telemetry streams a case run: give a case file";
+  if (o.telemetry) return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
   return "";
 }
 
@@ -87,6 +99,10 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;
+  if (!o.telemetry) return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  RtTelemetry live(o.live);  // its threads start before the loop's thread goes real-time
+  std::cout << "armbench-rt: telemetry listening on http://" << o.live.bind << ":" << live.port() << "/" << std::endl;
+  opt.telemetry = &live;
   return run_case_on_hardware(opt, stop_requested(), std::cerr);
 }
 

@@ -11,11 +11,10 @@ namespace {
 Trip card_trip(long cycle, I16 rc) noexcept { return Trip{TripReason::CardIo, cycle, -1, double(rc), 0}; }
 
 // Bookkeeping after the cycle's write (the vectors were reserved: push_back does not allocate).
-void record_cycle(experiment::CycleRecord& record, control::Controller& controller, std::size_t k, double period_s,
-                  const experiment::JointSample& ref, const JointReadings& in, const experiment::JointSample& command) {
-  const std::size_t n = controller.num_joints();
-  experiment::JointSample fuzzy{}, network{}, measured{};
-  controller.last_command_parts(std::span<double>(fuzzy.data(), n), std::span<double>(network.data(), n));
+void record_cycle(experiment::CycleRecord& record, std::size_t n, std::size_t k, double period_s,
+                  const experiment::JointSample& ref, const JointReadings& in, const experiment::JointSample& command,
+                  const experiment::JointSample& fuzzy, const experiment::JointSample& network) {
+  experiment::JointSample measured{};
   for (std::size_t i = 0; i < n; ++i) measured[i] = in.position[i];
   record.t.push_back(static_cast<double>(k) * period_s);
   record.reference.push_back(ref);
@@ -44,12 +43,12 @@ long long read_first_sample(Pci8136Hardware& hw, Supervisor& supervisor, JointRe
 LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
                     const std::vector<experiment::JointSample>& reference, Supervisor& supervisor,
                     TimingRecorder& timing, experiment::CycleRecord& record, const volatile std::sig_atomic_t& stop,
-                    double period_s) {
+                    double period_s, LiveFeed& feed) {
   const auto period_ns = static_cast<long long>(std::llround(period_s * 1e9));
   const std::size_t n = controller.num_joints();
   LoopResult result;
   JointReadings in;
-  experiment::JointSample command{};
+  experiment::JointSample command{}, fuzzy{}, network{};
   int consecutive_overruns = 0;
 
   long long previous_read_start = read_first_sample(hw, supervisor, in, result);
@@ -82,10 +81,17 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
       result.trip = card_trip(static_cast<long>(k), wrc);
       break;
     }
+    controller.last_command_parts(std::span<double>(fuzzy.data(), n), std::span<double>(network.data(), n));
+    // Inside the measured execution time: what telemetry costs the loop is in timing.csv.
+    feed.push(k, static_cast<double>(k) * period_s, ref, std::span<const double>(in.position.data(), n), command,
+              fuzzy, network);
     const long long end = monotonic_ns();
     deadline += period_ns;
-    consecutive_overruns = timing.record(wake, end, deadline) ? consecutive_overruns + 1 : 0;
-    record_cycle(record, controller, k, period_s, ref, in, command);
+    const bool overrun = timing.record(wake, end, deadline);
+    consecutive_overruns = overrun ? consecutive_overruns + 1 : 0;
+    feed.prev_execution_ns = end - wake;
+    feed.prev_overrun = overrun;
+    record_cycle(record, n, k, period_s, ref, in, command, fuzzy, network);
     result.cycles = k + 1;
   }
   // A trip is acted on in the cycle it is found: 0 V on every channel now, before anything else.

@@ -6,7 +6,8 @@
 //
 // Inputs : the open hardware, a controller (reset by the caller), the reference table at the
 //          control rate (controller units, J1..J6), the supervisor, the stop flag (the number of
-//          the stop signal that arrived, set by its handler: signals.hpp), the period.
+//          the stop signal that arrived, set by its handler: signals.hpp), the period, the live
+//          feed (live_feed.hpp: each cycle's sample to the telemetry ring, or nowhere).
 // Outputs: LoopResult (trip, cycles run, card error code); the TimingRecorder and CycleRecord
 //          (both pre-allocated by the caller for the whole reference: nothing is allocated inside).
 #include <atomic>
@@ -16,6 +17,7 @@
 
 #include "control/controller.hpp"
 #include "experiment/cycle_record.hpp"
+#include "live_feed.hpp"
 #include "pci8136_hardware.hpp"
 #include "supervisor.hpp"
 #include "timing_stats.hpp"
@@ -32,6 +34,6 @@ struct LoopResult {
 LoopResult run_loop(Pci8136Hardware& hardware, control::Controller& controller,
                     const std::vector<experiment::JointSample>& reference, Supervisor& supervisor,
                     TimingRecorder& timing, experiment::CycleRecord& record, const volatile std::sig_atomic_t& stop,
-                    double period_s);
+                    double period_s, LiveFeed& feed);
 
 }  // namespace armbench::hw

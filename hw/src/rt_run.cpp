@@ -23,6 +23,7 @@
 #include "pci8136_hardware.hpp"
 #include "realtime.hpp"
 #include "rt_loop.hpp"
+#include "rt_telemetry.hpp"
 #include "supervisor.hpp"
 #include "timing_stats.hpp"
 
@@ -162,14 +163,16 @@ int check_start_pose(Pci8136Hardware& hw, const HwConfig& config, const JointSam
 
 // The loop on the open card, then the read-back of the outputs it set to 0 V, then close.
 RunOutcome run_on_card(Pci8136Hardware& hw, PreparedRun& run, const RtRunOptions& opt, TimingRecorder& timing,
-                       experiment::CycleRecord& record, const volatile std::sig_atomic_t& stop, std::ostream& err) {
+                       experiment::CycleRecord& record, const volatile std::sig_atomic_t& stop, LiveFeed& feed,
+                       std::ostream& err) {
   RunOutcome o;
   o.realtime = enter_realtime(opt.hw.rt_priority, opt.hw.lock_memory);
   if (!o.realtime.fifo || !o.realtime.memory_locked)
     err << "armbench-rt: warning: no real-time guarantees (" << realtime_text(o.realtime, opt.hw.rt_priority)
         << "); running best effort\n";
   Supervisor supervisor(opt.hw);
-  o.loop = run_loop(hw, *run.controller, run.reference, supervisor, timing, record, stop, run.cfg.sample_period());
+  o.loop = run_loop(hw, *run.controller, run.reference, supervisor, timing, record, stop, run.cfg.sample_period(),
+                    feed);
   o.outputs = check_outputs_zero(hw);
   hw.close();
   o.code = exit_code_after_stop(o.loop.trip.active() ? exit_code(o.loop.trip.reason) : kExitOk, o.outputs);
@@ -191,8 +194,9 @@ std::string summary_text(const PreparedRun& run, const RunOutcome& o, const Timi
 }
 
 // Outside the loop: metrics, time series, timing, learned state and run.txt into the staging directory.
-void write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecord& record, const TimingRecorder& timing,
-                   const RunOutcome& o, const HwConfig& hw) {
+std::vector<experiment::MetricsRow> write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecord& record,
+                                                 const TimingRecorder& timing, const RunOutcome& o, const HwConfig& hw) {
+  std::vector<experiment::MetricsRow> rows;
   if (record.cartesian) {
     for (std::size_t k = 0; k < record.size(); ++k) {
       record.tool_reference.push_back(k < run.table.tool_mm.size() ? run.table.tool_mm[k] : run.table.tool_mm.back());
@@ -200,7 +204,7 @@ void write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecor
     }
   }
   if (record.size() > 0) {
-    std::vector<experiment::MetricsRow> rows = experiment::compute_metrics(run.cfg.name, record);
+    rows = experiment::compute_metrics(run.cfg.name, record);
     for (experiment::MetricsRow& row : rows) row.reported = true;  // the one cycle a hardware run makes
     experiment::write_metrics_csv(dir / experiment::kMetricsFileName, rows);
     experiment::write_timeseries_csv(dir / experiment::timeseries_file_name(run.name, 1), record);
@@ -209,6 +213,36 @@ void write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecor
   timing.write_cycles_csv(dir / experiment::kTimingCyclesFileName);
   experiment::save_learned_state_file(*run.controller, experiment::learned_state_file(dir, run.name));
   experiment::write_file_atomically(dir / experiment::kRunSummaryFileName, summary_text(run, o, timing.summary(), hw));
+  return rows;
+}
+
+// The live feed of --telemetry: the ring and the head of every sample (nowhere without it).
+LiveFeed live_feed(const RtRunOptions& opt, const PreparedRun& run) {
+  LiveFeed feed;
+  if (opt.telemetry == nullptr) return feed;
+  feed.ring = &opt.telemetry->ring();
+  feed.head.set_controller(run.name);
+  feed.head.samples = static_cast<std::uint32_t>(run.reference.size());
+  return feed;
+}
+
+void announce_run(const RtRunOptions& opt, const PreparedRun& run) {
+  if (opt.telemetry == nullptr) return;
+  TelemetryRun t{run.cfg.name, run.name, opt.out.string(), run.cfg.sample_period(), run.reference.size(), {}};
+  if (run.table.cartesian) t.tool_reference = run.table.tool_mm;
+  opt.telemetry->run_starting(std::move(t));
+}
+
+// The run status's end state: finished, stopped (a stop signal), tripped (the supervisor), failed (the card).
+void announce_end(const RtRunOptions& opt, const RunOutcome& o, const std::vector<experiment::MetricsRow>& rows) {
+  if (opt.telemetry == nullptr) return;
+  const TripReason r = o.loop.trip.reason;
+  const char* state = !o.loop.trip.active()        ? "finished"
+                      : r == TripReason::Signal    ? "stopped"
+                      : r == TripReason::CardIo    ? "failed"
+                                                   : "tripped";
+  const std::string message = o.loop.trip.active() ? describe(o.loop.trip, opt.hw) : "completed";
+  opt.telemetry->run_ended(state, message + "; outputs: " + describe(o.outputs, opt.hw), rows);
 }
 
 void report(const PreparedRun& run, const RunOutcome& o, const TimingSummary& ts, const RtRunOptions& opt,
@@ -245,12 +279,15 @@ int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic
   if (const int code = open_card(hw, OpenScope::Full, "armbench-rt: error: ", err)) return code;
   // On an early return the destructor closes the card; nothing was written.
   if (const int code = check_start_pose(hw, opt.hw, run.reference.front(), err)) return code;
-  const RunOutcome outcome = run_on_card(hw, run, opt, timing, record, stop, err);
+  LiveFeed feed = live_feed(opt, run);
+  announce_run(opt, run);
+  const RunOutcome outcome = run_on_card(hw, run, opt, timing, record, stop, feed, err);
 
   // ---- outputs (outside the loop) ----
-  write_outputs(staging.path(), run, record, timing, outcome, opt.hw);
+  const std::vector<experiment::MetricsRow> rows = write_outputs(staging.path(), run, record, timing, outcome, opt.hw);
   write_manifest(staging.path(), run, opt);
   staging.commit();
+  announce_end(opt, outcome, rows);
   report(run, outcome, timing.summary(), opt, err);
   return outcome.code;
 }

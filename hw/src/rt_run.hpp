@@ -18,6 +18,9 @@
 //          previous armbench-rt output is replaced only with `force`, anything else that exists
 //          (a user's directory, a file, a device, an input's directory) is refused (exit 2).
 //          Returns the exit code (exit_codes.hpp; 18 when an output did not go to 0 V).
+// Telemetry: with `telemetry` set (armbench-rt --telemetry) the loop pushes every cycle's sample
+//          into its ring; the run is announced once the card is open and the start pose checked,
+//          and ended (state, message, the metrics rows) once every output is back at 0 V.
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -29,6 +32,8 @@
 #include "hw_config.hpp"
 
 namespace armbench::hw {
+
+class RtTelemetry;
 
 struct RtRunOptions {
   HwConfig hw;
@@ -43,6 +48,7 @@ struct RtRunOptions {
   std::optional<double> duration;        ///< s
   std::optional<double> rate_hz;
   bool quiet = false;
+  RtTelemetry* telemetry = nullptr;      ///< the live stream, or none
 };
 
 int run_case_on_hardware(const RtRunOptions& options, const volatile std::sig_atomic_t& stop, std::ostream& err);

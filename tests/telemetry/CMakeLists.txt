@@ -7,3 +7,13 @@ target_link_libraries(test_telemetry PRIVATE armbench_telemetry GTest::gtest_mai
 target_compile_definitions(test_telemetry PRIVATE ARMBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_telemetry WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# telemetry.rt_protocol: armbench-rt --telemetry on the virtual card through the npm Foxglove client
+# (rt_protocol_test.mjs; about 6 s, one 4 s real-time run). Labels dashboard and hil.
+if(NOT ARMBENCH_FAST_TESTS_ONLY AND ARMBENCH_HAVE_WEB AND TARGET armbench-rt AND NOT ARMBENCH_PCI8136_LIB)
+  add_test(NAME telemetry.rt_protocol
+           COMMAND ${ARMBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/rt_protocol_test.mjs $<TARGET_FILE:armbench-rt>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch_rt_protocol)
+  # RUN_SERIAL: a real-time run shares the two cores with nothing else of the suite (as test_hw_hil).
+  set_tests_properties(telemetry.rt_protocol PROPERTIES LABELS "dashboard;hil" TIMEOUT 120 RUN_SERIAL TRUE)
+endif()
