@@ -62,8 +62,8 @@ add_library(armbench_rt_core STATIC
   src/realtime.cpp)
 target_include_directories(armbench_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armbench_rt_core
-  PUBLIC armbench_pci8136_api armbench_common
-  PRIVATE armbench_yaml armbench_model armbench_results_format armbench_warnings)
+  PUBLIC armbench_pci8136_api armbench_common armbench_yaml
+  PRIVATE armbench_model armbench_results_format armbench_warnings)
 
 # The sanitize preset (ARMBENCH_FAST_TESTS_ONLY) tests the hardware layer's units only (tests/hw:
 # test_hw_units; the rt.yaml fuzz target): no card library, no armbench-rt, no package.
@@ -81,7 +81,8 @@ add_library(armbench_rt_card STATIC
   src/rt_loop.cpp
   src/self_test.cpp
   src/zero_outputs.cpp
-  src/rt_run.cpp)
+  src/rt_run.cpp
+  src/rt_overrides.cpp)
 target_link_libraries(armbench_rt_card
   PUBLIC armbench_rt_core armbench_case armbench_control
   PRIVATE armbench_warnings)

@@ -123,8 +123,9 @@ AxisConfig read_axis(const YamlNode& a, std::size_t i, const std::optional<model
 
 }  // namespace
 
-HwConfig load_hw_config(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path);
+HwConfig load_hw_config(const std::string& path) { return read_hw_config(YamlNode::load_file(path), path); }
+
+HwConfig read_hw_config(const YamlNode& root, const std::string& path) {
   if (!root.is_map()) throw root.error("expected a mapping");
   root.only_keys({"card", "actuators", "encoder_multiplier", "clear_counters_at_start", "start_tolerance",
                   "max_consecutive_overruns", "realtime", "readback", "axes"});

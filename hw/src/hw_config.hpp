@@ -34,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "common/strict_yaml.hpp"
+
 namespace armbench::hw {
 
 struct AxisConfig {
@@ -64,5 +66,7 @@ struct HwConfig {
 };
 
 HwConfig load_hw_config(const std::string& path);
+/// The same from the document `root` of the file `path` (armbench-rt's --set rt.* edits it first: rt_overrides.hpp).
+HwConfig read_hw_config(const YamlNode& root, const std::string& path);
 
 }  // namespace armbench::hw

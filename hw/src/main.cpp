@@ -16,6 +16,7 @@
 #include "experiment/output_policy.hpp"
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
+#include "rt_overrides.hpp"
 #include "rt_run.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
@@ -37,6 +38,7 @@ struct CliOptions {
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
   bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE (rt_overrides.hpp)
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
 
@@ -59,6 +61,11 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--duration", o.duration, "seconds to run: shorter cuts the reference, longer holds its end");
   app.add_option("--rate", o.rate, "control rate in Hz (default: the case's control_rate_hz)");
   app.add_flag("-q,--quiet", o.quiet, "no summary line on success");
+  app.add_option("--set", o.sets,
+                 "KEY=VALUE, repeatable: rt.<key> overrides the hardware configuration (rt.start_tolerance, "
+                 "rt.axes[2].max_tracking_error), any other key the case (seed, controllers.pid.pid.kp, "
+                 "parameters.sofc.gamma); validated like the files, listed in manifest.json")
+      ->allow_extra_args(false);
 }
 
 // A usage error of the options that CLI11 cannot express, or "" when the combination is valid.
@@ -72,7 +79,11 @@ std::string usage_error(const CliOptions& o) {
 }
 
 int dispatch(const CliOptions& o, const CLI::App& app) {
-  const HwConfig hw = load_hw_config(o.config_file);
+  const armbench::experiment::Overrides overrides = parse_rt_overrides(o.sets);
+  const HwConfig hw = load_hw_config(o.config_file, overrides);
+  if ((o.self_test || o.zero_outputs) && !case_overrides(overrides).empty())
+    throw std::invalid_argument("--set " + case_overrides(overrides).front().key + ": a case key, and " +
+                                (o.self_test ? "--self-test" : "--zero-outputs") + " runs no case (only rt.* keys)");
   if (o.zero_outputs) return run_zero_outputs(hw, std::cout, std::cerr);
   if (o.self_test) return run_self_test(hw, std::cout, std::cerr);
   RtRunOptions opt;
@@ -84,6 +95,7 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   opt.out = o.out;
   opt.force = o.force;
   opt.argv = o.argv;
+  opt.overrides = overrides;
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;

@@ -19,6 +19,7 @@
 #include "experiment/timeseries_csv.hpp"
 #include "model/robot_model.hpp"
 #include "output_check.hpp"
+#include "rt_overrides.hpp"
 #include "pci8136_errors.h"
 #include "pci8136_hardware.hpp"
 #include "realtime.hpp"
@@ -111,7 +112,7 @@ std::string load_initial_state(const RtRunOptions& opt, const experiment::CaseCo
 // Everything that can fail on bad input: config, case, reference, controller, learned state.
 PreparedRun prepare(const RtRunOptions& opt) {
   PreparedRun p;
-  p.cfg = experiment::load_case(opt.case_file);
+  p.cfg = experiment::load_case(opt.case_file, case_overrides(opt.overrides));
   const experiment::ControllerRun& run = check_options(opt, p.cfg, p.name);
   const model::RobotModel robot = model::load_urdf(p.cfg.urdf.string());
   p.table = experiment::make_reference(p.cfg, experiment::joint_limits_from_model(robot));
@@ -138,6 +139,7 @@ void write_manifest(const fs::path& dir, const PreparedRun& run, const RtRunOpti
   nlohmann::json manifest = experiment::make_manifest(mi);
   manifest["armbench_output"] = experiment::output_kind_name(experiment::OutputKind::rt);
   manifest["program"] = "armbench-rt";
+  if (!opt.overrides.empty()) manifest["overrides"] = experiment::override_texts(opt.overrides);  // --set, in order
   experiment::write_file_atomically(dir / experiment::kManifestFileName, manifest.dump(2) + "\n");
 }
 

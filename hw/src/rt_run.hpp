@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/overrides.hpp"
 #include "hw_config.hpp"
 
 namespace armbench::hw {
@@ -40,6 +41,7 @@ struct RtRunOptions {
   std::filesystem::path out = "rt_out";  ///< the --out policy of armbench (experiment/output_policy.hpp)
   bool force = false;                    ///< replace a previous armbench-rt output at `out`
   std::vector<std::string> argv;         ///< the program's argv, for manifest.json
+  experiment::Overrides overrides;       ///< --set, all of them (rt.* already applied to `hw`), for the case and manifest.json
   std::optional<double> duration;        ///< s
   std::optional<double> rate_hz;
   bool quiet = false;

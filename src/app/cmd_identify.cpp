@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/command_registry.hpp"
+#include "app/set_option.hpp"
 
 #include "identify/identification.hpp"
 #include "identify/report.hpp"
@@ -15,6 +16,7 @@ using namespace armbench;
 
 struct IdentifyArgs {
   std::string spec, out;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
   int threads = 0;
   int throughput = 0;
   bool quiet = false;
@@ -33,9 +35,14 @@ std::function<int()> setup_identify(CLI::App& root) {
                   "measure evaluations per second of N design points on 1 and on 2 threads; fits nothing")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  armbench::app::add_set_option(cmd, args->sets)
+      ->description("KEY=VALUE, repeatable: override a key of every experiment's case (seed, controllers.pid.pid.kp, "
+                    "plant.friction) or of the starting model (plant.actuators.J3.motor.kt); validated like the files");
   return [args]() -> int {
+    const experiment::Overrides overrides = experiment::parse_overrides(args->sets);
     if (args->throughput > 0) {
-      const auto t = identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput));
+      const auto t =
+          identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput), overrides);
       std::cout << "evaluations: " << t.evaluations << "\n1 thread: " << identify::fmt(t.per_second_1)
                 << " eval/s\n2 threads: " << identify::fmt(t.per_second_2)
                 << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1)
@@ -48,6 +55,7 @@ std::function<int()> setup_identify(CLI::App& root) {
     o.spec = args->spec;
     o.out = args->out;
     o.threads = args->threads;
+    o.overrides = overrides;
     o.quiet = args->quiet;
     const identify::IdentifySummary s = identify::run_identification(o);
     if (!args->quiet)

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/command_registry.hpp"
+#include "app/set_option.hpp"
 
 #include "experiment/readings_runner.hpp"
 
@@ -14,6 +15,7 @@ using namespace armbench;
 
 struct ReadingsArgs {
   std::string file = "experiments/readings.yaml", out;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
   int jobs = 2;
   bool quiet = false;
 };
@@ -27,12 +29,14 @@ std::function<int()> setup_readings(CLI::App& root) {
   cmd->add_option("--readings", args->file, "readings YAML (default experiments/readings.yaml)");
   cmd->add_option("--jobs", args->jobs, "candidate runs in parallel (default 2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  armbench::app::add_set_option(cmd, args->sets);
   return [args]() -> int {
     experiment::ReadingsOptions o;
     o.file = args->file;
     o.out = args->out;
     o.jobs = args->jobs;
     o.quiet = args->quiet;
+    o.overrides = experiment::parse_overrides(args->sets);
     const std::size_t n = experiment::run_readings(o);
     if (!args->quiet) std::cerr << "[readings] wrote " << n << " rows to " << args->out << "\n";
     return 0;

@@ -199,6 +199,8 @@ CaseConfig read_case(const YamlNode& root, const fs::path& yaml) {
 CaseConfig load_case(const fs::path& yaml, const Overrides& overrides) {
   const YamlNode root = YamlNode::load_file(yaml.string());
   if (overrides.empty()) return read_case(root, yaml);
+  refuse_document(overrides, OverrideDocument::Hardware,
+                  "an armbench-rt hardware-configuration key (rt.yaml); only armbench-rt takes rt.*");
   const YAML::Node tree = root.raw();  // shares root's nodes: the edits are what read_case sees
   if (!tree.IsMap()) throw root.error("a case file must be a mapping");
   apply_overrides(tree, overrides);
@@ -211,19 +213,21 @@ CaseConfig load_case(const fs::path& yaml, const Overrides& overrides) {
   }
 }
 
-model::ActuatorSet load_case_actuators(const CaseConfig& cfg) {
-  const YamlNode root = YamlNode::load_file(cfg.actuators.string());
-  if (cfg.overrides.empty()) return model::read_actuators(root);
+model::ActuatorSet load_actuators(const fs::path& yaml, const Overrides& overrides) {
+  const YamlNode root = YamlNode::load_file(yaml.string());
+  if (overrides.empty()) return model::read_actuators(root);
   // controllers.<name> overrides are not consulted here: the case document is not needed.
   const YAML::Node tree = root.raw();
   const YAML::Node no_case;
-  apply_overrides(tree, cfg.overrides, OverrideDocument::Actuators, no_case);
+  apply_overrides(tree, overrides, OverrideDocument::Actuators, no_case);
   try {
     return model::read_actuators(root);
   } catch (const ConfigError& e) {
-    throw attribute_to_override(e, cfg.overrides, OverrideDocument::Actuators, no_case);
+    throw attribute_to_override(e, overrides, OverrideDocument::Actuators, no_case);
   }
 }
+
+model::ActuatorSet load_case_actuators(const CaseConfig& cfg) { return load_actuators(cfg.actuators, cfg.overrides); }
 
 fs::path learned_state_file(const fs::path& run_dir, const std::string& controller) {
   return run_dir / learned_state_file_name(controller);

@@ -95,6 +95,8 @@ CaseConfig load_case(const std::filesystem::path& yaml, const Overrides& overrid
 
 /// The actuator file `cfg.actuators` with the plant.actuators.* overrides of `cfg` applied, validated.
 model::ActuatorSet load_case_actuators(const CaseConfig& cfg);
+/// Any actuator file with the plant.actuators.* entries of `overrides` applied (the others are ignored), validated.
+model::ActuatorSet load_actuators(const std::filesystem::path& yaml, const Overrides& overrides);
 
 /// The learned-state file of `controller` inside a run directory.
 std::filesystem::path learned_state_file(const std::filesystem::path& run_dir, const std::string& controller);

@@ -14,15 +14,23 @@ namespace {
 
 constexpr std::string_view kActuatorPrefix = "plant.actuators.";
 constexpr std::string_view kControllersPrefix = "controllers.";
+constexpr std::string_view kHardwarePrefix = "rt.";
 
-// Where an override goes: mapping keys from the document's root, and an optional list element.
-struct Place {
-  std::vector<std::string> keys;
+// Where an override goes: mapping keys from the document's root, each optionally followed by a
+// list element ("axes[2].max_speed": key axes, element 2, then key max_speed).
+struct Segment {
+  std::string key;
   std::optional<std::size_t> element;
+};
+struct Place {
+  std::vector<Segment> segments;
   std::string path() const {  // as YamlNode names fields: "a.b.c[2]"
     std::string s;
-    for (const std::string& k : keys) s += (s.empty() ? "" : ".") + k;
-    return element ? s + "[" + std::to_string(*element) + "]" : s;
+    for (const Segment& g : segments) {
+      s.append(s.empty() ? "" : ".").append(g.key);
+      if (g.element) s.append("[").append(std::to_string(*g.element)).append("]");  // append: GCC 12 -Wrestrict false positive
+    }
+    return s;
   }
 };
 
@@ -75,21 +83,36 @@ std::vector<std::string> controller_place(const Override& o, std::vector<std::st
   return out;
 }
 
+std::vector<std::string> document_keys(const Override& o, std::vector<std::string> keys, const YAML::Node& case_tree) {
+  switch (document_of(o)) {
+    case OverrideDocument::Actuators: {
+      if (keys.size() < 4) throw override_error(o, "names no actuator parameter (plant.actuators.J<n>.<key>)");
+      std::vector<std::string> out = {"actuators"};
+      out.insert(out.end(), keys.begin() + 2, keys.end());
+      return out;
+    }
+    case OverrideDocument::Hardware:
+      if (keys.size() < 2) throw override_error(o, "names no hardware-configuration key (rt.<key>)");
+      return {keys.begin() + 1, keys.end()};
+    case OverrideDocument::Case:
+      break;
+  }
+  if (o.key.compare(0, kControllersPrefix.size(), kControllersPrefix) == 0 && keys.size() >= 2)
+    return controller_place(o, std::move(keys), case_tree);
+  return keys;
+}
+
 Place place_of(const Override& o, const YAML::Node& case_tree) {
-  Place p;
   std::vector<std::string> keys = split_dots(o.key);
   for (const std::string& k : keys)
     if (k.empty()) throw override_error(o, "empty key segment");
-  p.element = split_index(o, keys.back());
-  if (document_of(o) == OverrideDocument::Actuators) {
-    if (keys.size() < 4) throw override_error(o, "names no actuator parameter (plant.actuators.J<n>.<key>)");
-    p.keys = {"actuators"};
-    p.keys.insert(p.keys.end(), keys.begin() + 2, keys.end());
-  } else if (o.key.compare(0, kControllersPrefix.size(), kControllersPrefix) == 0 && keys.size() >= 2) {
-    p.keys = controller_place(o, keys, case_tree);
-  } else {
-    p.keys = std::move(keys);
+  const std::optional<std::size_t> last = split_index(o, keys.back());
+  Place p;
+  for (std::string& k : document_keys(o, std::move(keys), case_tree)) {
+    const std::optional<std::size_t> element = split_index(o, k);  // a list on the way: axes[2].max_speed
+    p.segments.push_back({std::move(k), element});
   }
+  p.segments.back().element = last;
   return p;
 }
 
@@ -101,18 +124,32 @@ YAML::Node parse_value(const Override& o) {
   }
 }
 
-// The mapping that holds the last key of `p`, created on the way where missing (or null).
+// Element `element` of the list `list` (at `where`): it must be there.
+YAML::Node list_element(YAML::Node list, std::size_t element, const std::string& where, const Override& o) {
+  if (!list.IsSequence() || list.size() <= element)
+    throw override_error(o, "the file holds no list of at least " + std::to_string(element + 1) + " values at '" +
+                                where + "'; set the whole list (KEY=[...])");
+  YAML::Node item;
+  item.reset(list[element]);
+  return item;
+}
+
+// The mapping that holds the last key of `p`, created on the way where missing (or null); a list
+// on the way must be in the file.
 YAML::Node parent_mapping(YAML::Node root, const Place& p, const Override& o) {
   YAML::Node cur;
   cur.reset(root);
   std::string where;
-  for (std::size_t i = 0; i + 1 < p.keys.size(); ++i) {
-    const std::string& k = p.keys[i];
-    where += (where.empty() ? "" : ".") + k;
-    YAML::Node next = cur[k];
-    if (!next.IsDefined() || next.IsNull()) {
-      cur[k] = YAML::Node(YAML::NodeType::Map);
-      next.reset(cur[k]);
+  for (std::size_t i = 0; i + 1 < p.segments.size(); ++i) {
+    const Segment& g = p.segments[i];
+    where += (where.empty() ? "" : ".") + g.key;
+    YAML::Node next = cur[g.key];
+    if (g.element) {
+      next.reset(list_element(next, *g.element, where, o));
+      where.append("[").append(std::to_string(*g.element)).append("]");
+    } else if (!next.IsDefined() || next.IsNull()) {
+      cur[g.key] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[g.key]);
     }
     if (!next.IsMap()) throw override_error(o, "'" + where + "' is not a mapping in the file");
     cur.reset(next);
@@ -124,15 +161,14 @@ void set_place(YAML::Node root, const Place& p, const Override& o) {
   if (!root.IsMap()) throw override_error(o, "the document is not a mapping");
   const YAML::Node value = parse_value(o);
   YAML::Node parent = parent_mapping(root, p, o);
-  if (!p.element) {
-    parent[p.keys.back()] = value;
+  const Segment& last = p.segments.back();
+  if (!last.element) {
+    parent[last.key] = value;
     return;
   }
-  YAML::Node list = parent[p.keys.back()];
-  if (!list.IsSequence() || list.size() <= *p.element)
-    throw override_error(o, "the file holds no list of at least " + std::to_string(*p.element + 1) +
-                                " values here; set the whole list (KEY=[...])");
-  list[*p.element] = value;
+  YAML::Node list = parent[last.key];
+  list_element(list, *last.element, p.path(), o);  // it must be there
+  list[*last.element] = value;
 }
 
 bool same_or_inside(const std::string& a, const std::string& b) {  // a is b or a field below b
@@ -174,8 +210,9 @@ std::vector<std::string> override_texts(const Overrides& o) {
 }
 
 OverrideDocument document_of(const Override& o) {
-  return o.key.compare(0, kActuatorPrefix.size(), kActuatorPrefix) == 0 ? OverrideDocument::Actuators
-                                                                          : OverrideDocument::Case;
+  if (o.key.compare(0, kActuatorPrefix.size(), kActuatorPrefix) == 0) return OverrideDocument::Actuators;
+  if (o.key.compare(0, kHardwarePrefix.size(), kHardwarePrefix) == 0) return OverrideDocument::Hardware;
+  return OverrideDocument::Case;
 }
 
 namespace {
@@ -212,6 +249,11 @@ void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocume
                      const YAML::Node& case_tree) {
   for (const Override& o : overrides)
     if (document_of(o) == document) set_place(tree, place_of(o, case_tree), o);
+}
+
+void refuse_document(const Overrides& overrides, OverrideDocument document, const std::string& problem) {
+  for (const Override& o : overrides)
+    if (document_of(o) == document) throw override_error(o, problem);
 }
 
 ConfigError attribute_to_override(const ConfigError& e, const Overrides& overrides, OverrideDocument document,

@@ -17,6 +17,9 @@
 // Keys (first match wins):
 //   plant.actuators.J<n>.<key>   the actuator file's actuators.J<n>.<key> (model/actuator_schema.hpp),
 //                                e.g. plant.actuators.J3.motor.kt (the keys of `armbench identify`)
+//   rt.<key>                     armbench-rt's hardware configuration (hw/src/hw_config.hpp), e.g.
+//                                rt.start_tolerance, rt.axes[2].max_tracking_error; only armbench-rt
+//                                reads it (load_case refuses rt.* keys)
 //   controllers.<name>.<key>     controller <name> of the case (it must be there): cycles,
 //                                long_run_cycles, parameters.<k>, or a controller-schema key <k>
 //                                (= parameters.<k>); a key of the controller's own group may omit
@@ -24,7 +27,8 @@
 //   anything else                the case file's key as written: seed, cycles, control_rate_hz,
 //                                plant.friction, parameters.sofc.gamma (every controller),
 //                                trajectory.period_s, model.actuators (relative to the case file)
-//   KEY[i]                       element i (0-based) of a list the document holds at KEY
+//   KEY[i]                       element i (0-based) of a list the document holds at KEY, also on
+//                                the way: rt.axes[2].max_speed (the list must be in the file)
 // Errors: malformed text (no '=', empty key or value): UsageError (exit 1). A key or value the
 //         loader rejects: ConfigError with file "--set", the key, the value and the loader's own
 //         problem ("--set: field 'controllers.sofc.gamma' = '-1': must be in (0, inf)"); an error
@@ -55,9 +59,12 @@ Overrides parse_overrides(const std::vector<std::string>& texts);
 std::string override_text(const Override& o);
 std::vector<std::string> override_texts(const Overrides& o);
 
-/// Which YAML document an override edits.
-enum class OverrideDocument { Case, Actuators };
+/// Which YAML document an override edits: the case file, the actuator file (plant.actuators.*) or
+/// armbench-rt's hardware configuration rt.yaml (rt.*).
+enum class OverrideDocument { Case, Actuators, Hardware };
 OverrideDocument document_of(const Override& o);
+/// ConfigError naming the first override of `document` with `problem` (a command that reads no such document).
+void refuse_document(const Overrides& overrides, OverrideDocument document, const std::string& problem);
 
 /// The schema declaration behind a key (bounds, type), or nullptr for a case key outside the schemas
 /// (seed, trajectory.*) or a key no schema declares. `parameters.<k>` and `controllers.<n>.<k>`:

@@ -18,15 +18,20 @@
 // Output: <out>/readings.csv (one row per reading x candidate x controller), <out>/readings.md (the
 //         same as a table with each row's network verdict), the trace CSVs; the directory is
 //         replaced only when everything succeeded. Deterministic: same files, same bytes.
+//         ReadingsOptions::overrides (--set, overrides.hpp) edit the base case before any candidate
+//         is read: a candidate's parameters still come on top; readings.md names them.
 // Errors: ConfigError naming file, line, field and value (unknown keys, unknown controllers, bad
 //         parameters) before anything runs.
 #include <filesystem>
+
+#include "experiment/overrides.hpp"
 
 namespace armbench::experiment {
 
 struct ReadingsOptions {
   std::filesystem::path file;  ///< the readings YAML
   std::filesystem::path out;
+  Overrides overrides;  ///< --set: edits of the base case (and its actuator file) under every candidate; named in readings.md
   int jobs = 2;
   bool quiet = false;
 };

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config_error.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/output_policy.hpp"
 #include "experiment/results_format.hpp"
@@ -40,13 +41,41 @@ std::map<std::string, control::ControllerConfig> run_controllers(const experimen
   return found;
 }
 
+/// The run's manifest.json lists the overrides it was made with ("overrides", absent when none):
+/// they must be the ones given, or the exported fuzzy laws would not be the run's.
+void check_run_overrides(const fs::path& run_dir, const experiment::Overrides& given) {
+  const fs::path file = run_dir / std::string(experiment::kManifestFileName);
+  if (!fs::is_regular_file(file)) return;  // a run of armbench.run() without a manifest: nothing to compare
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(read_text(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(file.string(), 0, "", "", std::string("not JSON: ") + e.what());
+  }
+  std::vector<std::string> ran;
+  if (manifest.contains("overrides") && manifest["overrides"].is_array())
+    for (const auto& t : manifest["overrides"])
+      if (t.is_string()) ran.push_back(t.get<std::string>());
+  const std::vector<std::string> texts = experiment::override_texts(given);
+  if (ran == texts) return;
+  auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& t : v) s += (s.empty() ? "--set " : " --set ") + t;
+    return s.empty() ? std::string("none") : s;
+  };
+  throw ConfigError(file.string(), 0, "overrides", joined(ran),
+                    "the run was made with these overrides, the export was given " + joined(texts) +
+                        ": pass the run's own --set (in the same order)");
+}
+
 }  // namespace
 
 ExportResult export_run(const ExportOptions& o) {
   if (!fs::is_regular_file(o.run_dir / std::string(experiment::kMetricsFileName)))
     throw std::runtime_error(o.run_dir.string() + ": no " + std::string(experiment::kMetricsFileName) +
                              " (not a run directory)");
-  const experiment::CaseConfig cfg = experiment::load_case(o.case_yaml);
+  const experiment::CaseConfig cfg = experiment::load_case(o.case_yaml, o.overrides);
+  check_run_overrides(o.run_dir, o.overrides);
   experiment::check_output_target(o.out, experiment::OutputKind::exported, o.force, {o.run_dir, o.case_yaml});
   const auto controllers = run_controllers(cfg, o.run_dir);
   experiment::StagingDir staging(o.out);
@@ -66,6 +95,7 @@ ExportResult export_run(const ExportOptions& o) {
   manifest["armbench_output"] = experiment::output_kind_name(experiment::OutputKind::exported);
   manifest["run_dir"] = fs::absolute(o.run_dir).string();
   manifest["case"] = fs::absolute(o.case_yaml).string();
+  if (!o.overrides.empty()) manifest["overrides"] = experiment::override_texts(o.overrides);
   manifest["files"] = result.files;
   experiment::write_file_atomically(staging.path() / std::string(experiment::kManifestFileName), manifest.dump(2) + "\n");
   staging.commit();

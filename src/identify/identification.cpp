@@ -27,7 +27,7 @@ int thread_count(int option, int spec) {
 }  // namespace
 
 IdentifySummary run_identification(const IdentifyOptions& o) {
-  const IdentifySpec spec = load_identify_spec(o.spec);  // every input error surfaces here
+  const IdentifySpec spec = load_identify_spec(o.spec, o.overrides);  // every input error surfaces here
   const Evaluator evaluator(spec);
   const ParameterSpace space(spec.parameters);
   const int threads = thread_count(o.threads, spec.optimizer.threads);
@@ -71,8 +71,9 @@ IdentifySummary run_identification(const IdentifyOptions& o) {
   return s;
 }
 
-ThroughputSummary measure_throughput(const std::filesystem::path& spec_file, std::size_t evaluations) {
-  const IdentifySpec spec = load_identify_spec(spec_file);
+ThroughputSummary measure_throughput(const std::filesystem::path& spec_file, std::size_t evaluations,
+                                     const experiment::Overrides& overrides) {
+  const IdentifySpec spec = load_identify_spec(spec_file, overrides);
   const Evaluator evaluator(spec);
   const ParameterSpace space(spec.parameters);
   const auto points = latin_hypercube(evaluations, space.continuous(), spec.optimizer.seed);

@@ -13,10 +13,13 @@
 #include <filesystem>
 #include <string>
 
+#include "experiment/overrides.hpp"
+
 namespace armbench::identify {
 
 struct IdentifyOptions {
   std::filesystem::path spec, out;
+  experiment::Overrides overrides;  ///< --set (identify_spec.hpp: every experiment's case, the starting model)
   int threads = 0;  ///< 0: the spec's optimizer.threads (0 there: every core)
   bool quiet = false;
 };
@@ -39,6 +42,7 @@ struct ThroughputSummary {
 };
 
 /// Evaluates the same `evaluations` design points of the spec on 1 and then on 2 threads.
-ThroughputSummary measure_throughput(const std::filesystem::path& spec, std::size_t evaluations);
+ThroughputSummary measure_throughput(const std::filesystem::path& spec, std::size_t evaluations,
+                                     const experiment::Overrides& overrides = {});
 
 }  // namespace armbench::identify

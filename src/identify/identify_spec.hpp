@@ -113,7 +113,8 @@ struct IdentifiabilitySpec {
 
 struct IdentifySpec {
   std::filesystem::path file;
-  std::string text;  ///< the spec file's bytes (the checkpoint is tied to them)
+  std::string text;  ///< the spec file's bytes and the overrides' texts (the checkpoint is tied to them)
+  experiment::Overrides overrides;  ///< --set: applied to every experiment's case and to the starting model
   std::filesystem::path actuators_file;
   model::ActuatorSet start_actuators;
   std::vector<FitParameter> parameters;
@@ -123,6 +124,8 @@ struct IdentifySpec {
   IdentifiabilitySpec identifiability;
 };
 
-IdentifySpec load_identify_spec(const std::filesystem::path& yaml);
+/// `overrides` (--set, experiment/overrides.hpp) edit every experiment's case file (before its own
+/// seed / plant / parameters keys) and the starting model's actuator file; errors name the override.
+IdentifySpec load_identify_spec(const std::filesystem::path& yaml, const experiment::Overrides& overrides = {});
 
 }  // namespace armbench::identify

@@ -55,6 +55,11 @@ std::string report_markdown(const ReportInputs& in) {
   const SearchResult& r = in.search;
   std::string s = "# Identification: " + spec.file.filename().string() + "\n\n";
   s += "Starting model: `" + spec.actuators_file.filename().string() + "`; identified model: `model.actuators.yaml`.\n\n";
+  if (!spec.overrides.empty()) {
+    s += "Overrides (`--set`, on every experiment's case and the starting model):";
+    for (const std::string& t : experiment::override_texts(spec.overrides)) s += " `" + t + "`";
+    s += ".\n\n";
+  }
   s += "Objective (sum of squared residuals, evaluator.hpp): **" + fmt(in.before.objective) + "** before, **" +
        fmt(in.after.objective) + "** after";
   if (!in.before.valid) s += " (the starting model was penalised: " + in.before.failure + ")";

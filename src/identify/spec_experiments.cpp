@@ -51,7 +51,8 @@ void read_initial_state(const YamlNode& e, const std::vector<Experiment>& earlie
   }
 }
 
-Experiment read_experiment(const YamlNode& e, const std::vector<Experiment>& earlier, const std::filesystem::path& dir) {
+Experiment read_experiment(const YamlNode& e, const std::vector<Experiment>& earlier, const std::filesystem::path& dir,
+                           const experiment::Overrides& overrides) {
   e.only_keys({"name", "case", "controller", "cycles", "initial_state_from", "initial_state_file", "seed", "plant",
                "parameters"});
   Experiment x;
@@ -59,7 +60,7 @@ Experiment read_experiment(const YamlNode& e, const std::vector<Experiment>& ear
   x.name = e.string("name");
   for (const Experiment& o : earlier)
     if (o.name == x.name) throw e.at("name").error("two experiments of this name");
-  x.config = experiment::load_case(spec_path(e.at("case"), dir));
+  x.config = experiment::load_case(spec_path(e.at("case"), dir), overrides);
   const experiment::ControllerRun* run = x.config.find(e.string("controller"));
   if (run == nullptr) throw e.at("controller").error("not a controller of " + x.config.file.string());
   x.run = *run;
@@ -132,10 +133,11 @@ void read_metric_target(const YamlNode& t, const Experiment& x, Target& target) 
 
 }  // namespace
 
-std::vector<Experiment> read_experiments_block(const YamlNode& list, const std::filesystem::path& dir) {
+std::vector<Experiment> read_experiments_block(const YamlNode& list, const std::filesystem::path& dir,
+                                               const experiment::Overrides& overrides) {
   if (!list.is_sequence() || list.size() == 0) throw list.error("expected a non-empty list of experiments");
   std::vector<Experiment> out;
-  for (const YamlNode& e : list.items()) out.push_back(read_experiment(e, out, dir));
+  for (const YamlNode& e : list.items()) out.push_back(read_experiment(e, out, dir, overrides));
   return out;
 }
 

@@ -7,7 +7,8 @@
 namespace armbench::identify::spec_detail {
 
 std::vector<FitParameter> read_parameters_block(const YamlNode& list, const PlantValues& start);
-std::vector<Experiment> read_experiments_block(const YamlNode& list, const std::filesystem::path& dir);
+std::vector<Experiment> read_experiments_block(const YamlNode& list, const std::filesystem::path& dir,
+                                               const experiment::Overrides& overrides);
 std::vector<Target> read_targets_block(const YamlNode& list, const std::vector<Experiment>& experiments,
                                        const std::filesystem::path& dir);
 /// A path of the spec, relative to its directory.

@@ -173,27 +173,29 @@ IdentifiabilitySpec read_identifiability(const YamlNode& n) {
 
 }  // namespace
 
-IdentifySpec load_identify_spec(const std::filesystem::path& yaml) {
+IdentifySpec load_identify_spec(const std::filesystem::path& yaml, const experiment::Overrides& overrides) {
   IdentifySpec spec;
   spec.file = yaml;
+  spec.overrides = overrides;
   {
     std::ifstream in(yaml, std::ios::binary);
     std::stringstream s;
     s << in.rdbuf();
     spec.text = s.str();
+    for (const std::string& t : experiment::override_texts(overrides)) spec.text += "\n--set " + t;  // another --set, another checkpoint
   }
   const YamlNode root = YamlNode::load_file(yaml.string());
   if (!root.is_map()) throw root.error("expected a mapping (model, parameters, experiments, targets, optimizer)");
   root.only_keys({"model", "parameters", "experiments", "targets", "optimizer", "identifiability"});
   const std::filesystem::path dir = yaml.parent_path();
-  spec.experiments = spec_detail::read_experiments_block(root.at("experiments"), dir);
+  spec.experiments = spec_detail::read_experiments_block(root.at("experiments"), dir, overrides);
   spec.actuators_file = spec.experiments.front().config.actuators;
   if (root.has("model")) {
     const YamlNode m = root.at("model");
     m.only_keys({"actuators"});
     spec.actuators_file = spec_detail::spec_path(m.at("actuators"), dir);
   }
-  spec.start_actuators = model::load_actuators(spec.actuators_file.string());
+  spec.start_actuators = experiment::load_actuators(spec.actuators_file, overrides);
   const PlantValues start{spec.start_actuators, spec.experiments.front().config.plant};
   spec.parameters = spec_detail::read_parameters_block(root.at("parameters"), start);
   spec.targets = spec_detail::read_targets_block(root.at("targets"), spec.experiments, dir);

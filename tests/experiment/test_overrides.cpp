@@ -143,3 +143,37 @@ TEST(Overrides, EveryControllerSchemaKeyIsReachable) {
 
 }  // namespace
 }  // namespace armbench::experiment
+
+namespace armbench::experiment {
+namespace {
+
+TEST(Overrides, ListElementsOnTheWayToAKey) {
+  // rt.yaml's axes are a list of mappings: rt.axes[1].max_speed edits the second one only.
+  YAML::Node tree = YAML::Load("axes: [{name: J1, max_speed: 1}, {name: J2, max_speed: 2}]\ncard: 0\n");
+  apply_overrides(tree, parse_overrides({"rt.axes[1].max_speed=100", "rt.card=1"}), OverrideDocument::Hardware,
+                  YAML::Node());
+  EXPECT_EQ(tree["axes"][1]["max_speed"].as<double>(), 100.0);
+  EXPECT_EQ(tree["axes"][0]["max_speed"].as<double>(), 1.0);
+  EXPECT_EQ(tree["card"].as<int>(), 1);
+  for (const char* bad : {"rt.axes[5].max_speed=1", "rt.card[0].x=1", "rt.card.x=1", "rt.axes[x].max_speed=1"}) {
+    YAML::Node t = YAML::Clone(tree);
+    try {
+      apply_overrides(t, parse_overrides({bad}), OverrideDocument::Hardware, YAML::Node());
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), "--set") << e.what();
+      EXPECT_EQ(override_text({e.field(), e.value()}), bad) << e.what();
+    }
+  }
+}
+
+TEST(Overrides, HardwareKeysAreArmbenchRtsAlone) {
+  EXPECT_EQ(document_of({"rt.start_tolerance", "2"}), OverrideDocument::Hardware);
+  EXPECT_EQ(document_of({"trajectory.period_s", "2"}), OverrideDocument::Case);
+  const ConfigError e = refused({"rt.start_tolerance=2"});
+  EXPECT_EQ(e.field(), "rt.start_tolerance");
+  EXPECT_NE(e.problem().find("only armbench-rt"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace armbench::experiment

@@ -91,3 +91,21 @@ TEST(ReadingsCli, BadReadingsFileFailsCleanly) {
   EXPECT_NE(err.find("colour"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
+
+TEST(ReadingsCli, SetEditsTheBaseCaseAndIsNamedInTheReport) {
+  const auto dir = scratch("readings_set");
+  write_text(dir / "case1.yaml", case_text("case1"));
+  write_text(dir / "readings.yaml", readings_text());
+  const std::string args = "readings --readings '" + (dir / "readings.yaml").string() + "' --quiet --jobs 1 --out ";
+  ASSERT_EQ(run_armbench(args + "'" + (dir / "plain").string() + "'", dir), 0);
+  ASSERT_EQ(run_armbench(args + "'" + (dir / "set").string() + "' --set controllers.sfrbfnc.sofc.gamma=0.05", dir), 0);
+  EXPECT_NE(read_text(dir / "plain/readings.csv"), read_text(dir / "set/readings.csv"))
+      << "a smaller learning rate changes what the candidates learn";
+  EXPECT_NE(read_text(dir / "set/readings.md").find("with `--set controllers.sfrbfnc.sofc.gamma=0.05` on the base case"),
+            std::string::npos);
+  EXPECT_EQ(read_text(dir / "plain/readings.md").find("--set"), std::string::npos);
+  std::string err;
+  EXPECT_EQ(run_armbench(args + "'" + (dir / "bad").string() + "' --set controllers.sfrbfnc.sofc.gamma=-1", dir, &err), 2);
+  EXPECT_NE(err.find("--set: field 'controllers.sfrbfnc.sofc.gamma' = '-1'"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}

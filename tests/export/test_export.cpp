@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "common/config_error.hpp"
 #include "control/fuzzy/rule_base.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/output_policy.hpp"
@@ -155,6 +156,35 @@ TEST(MatExport, OutPolicyRefusesWithoutForce) {
   forced.out = mine;
   EXPECT_THROW(exporting::export_run(forced), experiment::OutputRefused);
   EXPECT_EQ(read(mine / "notes.txt"), "mine");
+}
+
+// A run made with --set (its manifest lists "overrides") is exported with the same --set, which
+// reaches the exported laws; without them, or with others, the export is refused and writes nothing.
+TEST(MatExport, OverridesMustBeTheRunsOwn) {
+  const fs::path run = fs::path(testing::TempDir()) / "armbench_export_set_run";
+  fs::remove_all(run);
+  fs::copy(kSource / "results" / "case2", run, fs::copy_options::recursive);
+  const std::string set = "controllers.sofc.flc.beta_error=[2, 2, 2, 2, 2]";
+  std::string manifest = read(run / "manifest.json");
+  manifest.replace(manifest.find("\"argv\""), 0, "\"overrides\": [\"" + set + "\"],\n  ");
+  std::ofstream(run / "manifest.json") << manifest;
+  const fs::path out = fs::path(testing::TempDir()) / "armbench_export_set_out";
+  fs::remove_all(out);
+  exporting::ExportOptions o{run, kSource / "experiments" / "case2.yaml", out};
+  try {
+    exporting::export_run(o);
+    ADD_FAILURE() << "exported a --set run without its overrides";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "overrides") << e.what();
+    EXPECT_NE(std::string(e.what()).find("--set " + set), std::string::npos) << e.what();
+  }
+  o.overrides = experiment::parse_overrides({"controllers.sofc.flc.beta_error=[3, 3, 3, 3, 3]"});
+  EXPECT_THROW(exporting::export_run(o), ConfigError);
+  EXPECT_FALSE(fs::exists(out)) << "nothing written";
+  o.overrides = experiment::parse_overrides({set});
+  exporting::export_run(o);
+  EXPECT_NE(read(out / "manifest.json").find(set), std::string::npos);
+  EXPECT_NE(read(out / "sofc_J3.fll").find("beta1 = 2,"), std::string::npos) << read(out / "sofc_J3.fll");
 }
 
 }  // namespace

@@ -200,7 +200,7 @@ TEST(RtBadInput, BadFilesAndArguments) {
   r = run_rt("nostate", "",
              "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller sofc --out '" + (dir / "o").string() + "'");
   EXPECT_EQ(r.code, kExitBadInput) << r.output;
-  EXPECT_NE(r.output.find("learned_sofc.txt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("learned_sofc"), std::string::npos) << r.output;
   EXPECT_EQ(count_writes(r.log), 0u);
 }
 
@@ -232,6 +232,39 @@ TEST(RtBadInput, OutFollowsTheOutPolicy) {
   EXPECT_NE(r.output.find("pass --force"), std::string::npos) << r.output;
   r = run_rt("out_force", "", case2_args(dir / "rt", 0.2) + " --force");
   EXPECT_EQ(r.code, kExitOk) << r.output;
+}
+
+// --set (hw/src/rt_overrides.hpp): rt.* edits the hardware configuration as the file would, every
+// other key the case; both are listed in manifest.json; a bad one is refused before the card is
+// touched, naming the override.
+TEST(RtOverrides, SetEditsTheHardwareConfigAndTheCase) {
+  const fs::path dir = scratch("set_rt");
+  // The soft-limit trip of RtTrips.SoftLimit, from the shipped config and one override.
+  RtRun r = run_rt("set_soft", "", case2_args(dir / "soft", 2.5) + " --set 'rt.axes[0].soft_upper=-425'");
+  EXPECT_EQ(r.code, kExitSoftLimit) << r.output;
+  EXPECT_NE(r.output.find("soft joint limit (axis J1"), std::string::npos) << r.output;
+  r = run_rt("set_ok", "", case2_args(dir / "ok", 0.2) + " --set rt.start_tolerance=2 --set seed=5");
+  ASSERT_EQ(r.code, kExitOk) << r.output;
+  const std::string manifest = slurp((dir / "ok" / "manifest.json").string());
+  EXPECT_NE(manifest.find("\"overrides\": [\n    \"rt.start_tolerance=2\",\n    \"seed=5\"\n  ]"), std::string::npos)
+      << manifest;
+  EXPECT_NE(manifest.find("\"seed\": 5"), std::string::npos) << manifest;
+  const std::pair<const char*, const char*> bad[] = {
+      {"'rt.axes[1].max_speed=-1'", "--set: field 'rt.axes[1].max_speed' = '-1': must be positive"},
+      {"rt.start_tolernce=2", "--set: field 'rt.start_tolernce' = '2': unknown key"},
+      {"plant.friction=false", "a parameter of the simulated plant"},
+      {"controllers.pid.pid.kp=nan", "--set: field 'controllers.pid.pid.kp' = 'nan'"},
+      {"seed", "expected KEY=VALUE"}};
+  for (const auto& [set, message] : bad) {
+    r = run_rt("set_bad", "", case2_args(dir / "bad", 0.2) + " --set " + set);
+    EXPECT_EQ(r.code, kExitBadInput) << set << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << set << ": " << r.output;
+    EXPECT_EQ(count_writes(r.log), 0u) << set;
+    EXPECT_FALSE(fs::exists(dir / "bad")) << set;
+  }
+  r = run_rt("set_selftest", "", "--self-test --set seed=5");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("runs no case"), std::string::npos) << r.output;
 }
 
 TEST(RtSelfTest, ReadsEveryEncoderAndWritesZeroEverywhere) {

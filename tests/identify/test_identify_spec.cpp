@@ -35,9 +35,9 @@ struct SpecFixture {
         "  - {kind: timeseries, experiment: c1, file: rec.csv, channels: {J3_meas: 1.0}}\n"
         "  - {kind: metric, experiment: c1, channel: J3, metric: rms_error, value: 0.02}\n";
   }
-  identify::IdentifySpec load(const std::string& t) const {
+  identify::IdentifySpec load(const std::string& t, const std::vector<std::string>& sets = {}) const {
     write_text(dir / "spec.yaml", t);
-    return identify::load_identify_spec(dir / "spec.yaml");
+    return identify::load_identify_spec(dir / "spec.yaml", experiment::parse_overrides(sets));
   }
   void expect_error(const std::string& from, const std::string& to, const std::string& field, int line,
                     const std::string& words) const {
@@ -90,6 +90,27 @@ TEST(IdentifySpec, BadSpecsNameFileLineAndField) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("targets"), std::string::npos) << e.what();
   }
+}
+
+TEST(IdentifySpec, SetEditsEveryExperimentAndTheStartingModel) {
+  const SpecFixture f("spec_set");
+  const auto plain = f.load(f.text);
+  const auto spec = f.load(f.text, {"seed=9", "plant.actuators.J3.motor.rotor_inertia=2.5e-5", "plant.friction=false"});
+  EXPECT_EQ(spec.experiments[0].config.seed, 9u);
+  EXPECT_FALSE(spec.experiments[0].config.plant.friction);
+  EXPECT_EQ(spec.start_actuators[2].rotor_inertia, 2.5e-5);
+  EXPECT_EQ(spec.parameters[0].start[0], 2.5e-5) << "the fit starts from the overridden model";
+  EXPECT_NE(spec.text, plain.text) << "another --set, another checkpoint";
+  try {
+    f.load(f.text, {"plant.actuators.J3.motor.rotor_inertia=-1"});
+    ADD_FAILURE() << "a negative inertia was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "--set") << e.what();
+    EXPECT_EQ(e.field(), "plant.actuators.J3.motor.rotor_inertia") << e.what();
+    EXPECT_NE(e.problem().find("must be"), std::string::npos) << e.what();
+  }
+  // A start outside the fitted bounds is the spec's own check, now on the overridden model.
+  EXPECT_THROW(f.load(f.text, {"plant.actuators.J3.motor.rotor_inertia=5e-5"}), ConfigError);
 }
 
 TEST(IdentifySpec, RecordedSamplesMustLieOnTheControlGrid) {
