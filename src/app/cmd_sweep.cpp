@@ -10,6 +10,7 @@
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 #include "experiment/cli_support.hpp"
+#include "experiment/output_policy.hpp"
 #include "sweep/slurm_job.hpp"
 #include "sweep/sweep_dir.hpp"
 #include "sweep/sweep_merge.hpp"
@@ -35,7 +36,7 @@ struct SlurmArgs {
   std::string file, out, partition, time, sbatch = "sbatch";
   std::vector<std::string> sbatch_args;
   int tasks = 1, cpus = 1;
-  bool dry_run = false, force = false;
+  bool dry_run = false, force = false, allow_local_out = false;
 };
 
 int default_jobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
@@ -92,6 +93,10 @@ int run_slurm_command(const SlurmArgs& a) {
   o.sbatch = a.sbatch;
   const sweep::SweepSpec spec = sweep::load_sweep(o.sweep_file);  // a bad sweep file submits nothing
   o.job_name = "armbench-" + spec.name;
+  if (const std::string local = sweep::node_local_filesystem(o.out); !local.empty()) {  // before anything is created
+    if (!a.allow_local_out) throw experiment::OutputRefused("sweep slurm --out: " + local);
+    std::cerr << "armbench: warning: " << local << " (--allow-local-out)\n";
+  }
   if (a.dry_run) {
     std::cout << "# " << (o.out / "slurm/array.sbatch").string() << "\n" << sweep::array_script(o) << "\n# "
               << (o.out / "slurm/merge.sbatch").string() << " (--dependency=afterany:<array job>)\n"
@@ -99,7 +104,6 @@ int run_slurm_command(const SlurmArgs& a) {
     return 0;
   }
   const std::size_t points = sweep::initialise_sweep_dir(o.sweep_file, o.out, a.force, app::invocation_argv());
-  if (const std::string w = sweep::shared_filesystem_warning(o.out); !w.empty()) std::cerr << "armbench: warning: " << w << "\n";
   const sweep::SubmittedJobs j = sweep::submit_slurm_jobs(o);
   std::cout << "sweep slurm: " << points << " points in " << a.tasks << " tasks: array job " << j.array_job
             << ", merge job " << j.merge_job << " -> " << (o.out / "table.csv").string() << "\n";
@@ -127,6 +131,8 @@ void add_slurm(CLI::App* sweep_cmd, const std::shared_ptr<SlurmArgs>& s) {
   slurm->add_option("--sbatch", s->sbatch, "the sbatch program (default: sbatch on PATH)");
   slurm->add_flag("--dry-run", s->dry_run, "print the two scripts, submit and create nothing");
   slurm->add_flag("--force", s->force, "replace --out when it holds a sweep of another sweep file");
+  slurm->add_flag("--allow-local-out", s->allow_local_out,
+                  "accept an --out on a memory filesystem (tmpfs, ramfs), which other nodes cannot see");
 }
 
 std::function<int()> setup_sweep(CLI::App& root) {

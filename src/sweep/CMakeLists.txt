@@ -11,6 +11,9 @@ add_library(armbench_sweep STATIC
   sweep_dir.cpp
   sweep_runner.cpp
   sweep_merge.cpp
-  slurm_job.cpp)
+  slurm_job.cpp
+  sweep_sqlite.cpp)
+# SQLite (Debian libsqlite3-dev): table.sqlite beside table.csv (sweep_sqlite.hpp).
+find_package(SQLite3 REQUIRED)
 target_include_directories(armbench_sweep PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(armbench_sweep PUBLIC armbench_experiment PRIVATE armbench_warnings)
+target_link_libraries(armbench_sweep PUBLIC armbench_experiment PRIVATE SQLite::SQLite3 armbench_warnings)

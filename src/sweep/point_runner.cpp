@@ -116,6 +116,7 @@ PointResult run_point(const PreparedSweep& sweep, const PreparedPoint& pp) {
                   {"sweep_sha256", sweep.spec.sha256},
                   {"point", pp.point.index},
                   {"values", values},
+                  {"overrides", experiment::override_texts(pp.point.overrides)},
                   {"status", res.failed ? "failed" : "ok"},
                   {"cases", cases},
                   {"simulated_time_s", res.simulated_time_s}};

@@ -83,12 +83,17 @@ SubmittedJobs submit_slurm_jobs(const SlurmOptions& o) {
   return j;
 }
 
-std::string shared_filesystem_warning(const fs::path& dir) {
+std::string node_local_filesystem(const fs::path& dir) {
+  fs::path existing = fs::absolute(dir).lexically_normal();
+  std::error_code ec;
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
   struct statfs st {};
-  if (statfs(dir.c_str(), &st) != 0) return "";
+  if (statfs(existing.c_str(), &st) != 0) return "";
   if (static_cast<long>(st.f_type) == kTmpfsMagic || static_cast<long>(st.f_type) == kRamfsMagic)
-    return dir.string() + " is on a memory filesystem (tmpfs/ramfs): other nodes cannot see it; use a shared "
-                          "filesystem (NFS, Lustre, ...) unless the cluster is this one machine";
+    return dir.string() + " is on a memory filesystem (tmpfs/ramfs, " + existing.string() +
+           "): the other nodes cannot see it; use a shared filesystem (NFS, Lustre, ...), or --allow-local-out "
+           "when the cluster is this one machine";
   return "";
 }
 

@@ -36,8 +36,10 @@ struct SubmittedJobs {
 };
 SubmittedJobs submit_slurm_jobs(const SlurmOptions& o);
 
-/// A warning when DIR is on a filesystem that is certainly not shared between nodes (tmpfs,
-/// ramfs), else empty. (A network filesystem cannot be told from a local one in general.)
-std::string shared_filesystem_warning(const std::filesystem::path& dir);
+/// Why DIR (or, while it does not exist, its nearest existing ancestor) is on a filesystem that
+/// is certainly not shared between nodes (tmpfs, ramfs), else empty. `sweep slurm` refuses such
+/// an --out unless --allow-local-out (a "cluster" of this one machine). A node-local disk cannot
+/// be told from a network filesystem in general: that stays the user's to know.
+std::string node_local_filesystem(const std::filesystem::path& dir);
 
 }  // namespace armbench::sweep

@@ -8,6 +8,7 @@
 #include "experiment/manifest.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
+#include "sweep/sweep_sqlite.hpp"
 #include "sweep/sweep_table.hpp"
 
 namespace armbench::sweep {
@@ -98,14 +99,16 @@ std::string ranges_text(const std::vector<std::size_t>& points) {
   return s;
 }
 
-std::size_t write_table(const fs::path& dir, const SweepDirInfo& info) {
+std::size_t write_table(const fs::path& dir, const SweepDirInfo& info, bool done_only) {
   std::string table = table_header(info.columns);
   std::size_t rows = 0;
   for (std::size_t p = 0; p < info.points; ++p) {
+    if (done_only && !point_done(dir, p, info.sha256)) continue;
     const std::string text = read_all(point_file(dir, p, ".csv"));
     for (char c : text) rows += c == '\n' ? 1 : 0;
     table += text;
   }
+  write_sqlite_table(dir, table, info.points);  // first: table.csv, written last, stays the mark of a finished table
   experiment::write_file_atomically(dir / kTableFileName, table);
   return rows;
 }

@@ -8,6 +8,7 @@
 //   points/         one .csv (the point's table rows) and one .json (its manifest; written last,
 //                   it marks the point done) per finished point, each written atomically
 //   table.csv       the header and every point's rows in point order (sweep_table.hpp)
+//   table.sqlite    the same table as SQLite, with a table of the points (sweep_sqlite.hpp)
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -36,7 +37,8 @@ std::vector<std::size_t> missing_points(const std::filesystem::path& dir, const 
 /// "3, 5-7, 12": a compact list for messages.
 std::string ranges_text(const std::vector<std::size_t>& points);
 
-/// table.csv from every point file (all must be done), atomically. Returns the row count.
-std::size_t write_table(const std::filesystem::path& dir, const SweepDirInfo& info);
+/// table.csv and table.sqlite (sweep_sqlite.hpp) from every point file, each atomically; all must be
+/// done unless `done_only` (a partial merge: the points there are). Returns the row count.
+std::size_t write_table(const std::filesystem::path& dir, const SweepDirInfo& info, bool done_only = false);
 
 }  // namespace armbench::sweep

@@ -69,14 +69,7 @@ MergeSummary merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out
     if (!found) sum.missing.push_back(p);
   }
   if (!sum.missing.empty() && !allow_missing) return sum;
-  if (sum.missing.empty()) {
-    write_table(sum.out, info);
-  } else {  // the points there are
-    std::string table = table_header(info.columns);
-    for (std::size_t p = 0; p < info.points; ++p)
-      if (point_done(sum.out, p, info.sha256)) table += read_all(point_file(sum.out, p, ".csv"));
-    experiment::write_file_atomically(sum.out / kTableFileName, table);
-  }
+  write_table(sum.out, info, /*done_only=*/!sum.missing.empty());  // with missing points: the points there are
   sum.table_written = true;
   return sum;
 }

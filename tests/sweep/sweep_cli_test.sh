@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `armbench sweep` on one machine (tests/sweep/CMakeLists.txt): the table is byte-identical for
-# --jobs 1, --jobs 2 and three shards merged; a sweep whose point files were lost resumes and
+# --jobs 1, --jobs 2 and three shards merged, and table.sqlite holds the same rows; a sweep whose point files were lost resumes and
 # completes the same table; a diverging point is recorded and the sweep goes on; bad shards, merges
 # of another sweep file and merges with missing points are refused with their documented status.
 # Usage: sweep_cli_test.sh ARMBENCH_EXE SOURCE_DIR SCRATCH
@@ -38,6 +38,11 @@ check "merge of three shards" "$A" sweep merge "$S/shard1" "$S/shard2" "$S/shard
 check "merged table = local table" cmp "$S/j1/table.csv" "$S/merged/table.csv"
 check "merge into the first shard" "$A" sweep merge "$S/shard1" "$S/shard2" "$S/shard3"
 check "first shard's table = local table" cmp "$S/j1/table.csv" "$S/shard1/table.csv"
+# table.sqlite (src/sweep/sweep_sqlite.hpp): exactly table.csv's rows, and the same query results
+# whatever --jobs or sharding; a partial merge (--allow-missing) lists its missing points.
+check "table.sqlite = table.csv, one result for jobs 1, 2 and the merge" /usr/bin/python3 "$SRC/tests/sweep/sqlite_check.py" "$S/j1" "$S/j2" "$S/merged" "$S/shard1"
+status 2 "3 point(s) missing: 0, 3, 6" "$A" sweep merge "$S/shard2" "$S/shard3" --out "$S/partial_db" --allow-missing
+check "a partial merge's table.sqlite names the missing points" /usr/bin/python3 "$SRC/tests/sweep/sqlite_check.py" "$S/partial_db"
 
 # Resume: two points lost (as a kill would lose the points running), the rest skipped.
 rm "$S/j2/points/p000003.json" "$S/j2/points/p000006.csv" "$S/j2/table.csv"
@@ -62,5 +67,16 @@ sed -i "s#\.\./\.\./\.\./experiments/#$SRC/experiments/#" "$S/diverge.yaml"
 check "a sweep with a diverging point finishes" "$A" sweep "$S/diverge.yaml" --out "$S/diverge" --quiet
 check "its rows say diverged / unstable" grep -q ",unstable,,,diverged,\"the simulation diverged" "$S/diverge/table.csv"
 check "the other points ran" grep -q "^0,0.053,.*,ok,$" "$S/diverge/table.csv"
+check "table.sqlite holds the quoted error messages as table.csv does" /usr/bin/python3 "$SRC/tests/sweep/sqlite_check.py" "$S/diverge"
+# sweep slurm refuses an --out on a memory filesystem (node-local) unless --allow-local-out.
+shm=/dev/shm/armbench_sweep_cli_$$
+if [ "$(stat -f -c %T /dev/shm 2>/dev/null)" = tmpfs ] && [ ! -e "$shm" ]; then
+  status 2 "--allow-local-out" "$A" sweep slurm "$tiny" --out "$shm/s" --tasks 2 --sbatch /bin/false
+  check "nothing created on tmpfs" test ! -e "$shm"
+  status 0 "memory filesystem" "$A" sweep slurm "$tiny" --out "$shm/s" --tasks 2 --dry-run --allow-local-out
+  check "a dry run creates nothing" test ! -e "$shm"
+else
+  echo "skip /dev/shm is not a tmpfs here: the node-local --out check is not exercised"
+fi
 [ "$fail" = 0 ] && echo "all sweep CLI checks passed"
 exit "$fail"
