@@ -10,6 +10,7 @@ add_library(armbench_dashboard STATIC
   http_server.cpp
   live_publisher.cpp
   run_manager.cpp
+  run_parameters.cpp
   run_request.cpp
   serve.cpp
   static_files.cpp

@@ -9,8 +9,8 @@
 #include <system_error>
 
 #include "common/strict_yaml.hpp"
-#include "control/controller_schema.hpp"
 #include "dashboard/live_publisher.hpp"
+#include "dashboard/run_parameters.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/cli_support.hpp"
 #include "experiment/learned_state.hpp"
@@ -26,22 +26,6 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kMaxCaseText = 32 * 1024;
-constexpr std::size_t kMaxParameters = 200;
-
-// The paper's parameters the page shows per joint (section 4, Table 2) and the PID gains.
-const std::vector<std::string> kFormKeys = {"sofc.gamma",
-                                            "sofc.varsigma",
-                                            "flc.beta_error",
-                                            "flc.beta_error_change",
-                                            "flc.beta_output",
-                                            "rbfn.mu_initial",
-                                            "rbfn.eta",
-                                            "rbfn.initial_centre",
-                                            "rbfn.initial_width",
-                                            "rbfn.initial_weight",
-                                            "pid.kp",
-                                            "pid.ki",
-                                            "pid.kd"};
 
 bool plain_name(const std::string& s) {
   static const std::regex name("[A-Za-z0-9_-]{1,64}");
@@ -63,53 +47,6 @@ void check_fields(const json& body) {
   for (const auto& [key, value] : body.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw RequestError(key, "unknown field '" + key + "'");
-}
-
-// One parameter through the schema, on a scratch configuration: the bound in the message.
-YAML::Node checked_parameter(const std::string& key, const json& value) {
-  if (key.find('[') != std::string::npos) throw RequestError(key, key + ": give the whole list, not one element");
-  const auto& schema = control::controller_schema();
-  control::ControllerConfig scratch;
-  try {
-    if (value.is_number()) {
-      schema.set(scratch, key, value.get<double>());
-      return YAML::Node(value.get<double>());
-    }
-    if (value.is_boolean()) {
-      schema.set(scratch, key, value.get<bool>() ? 1.0 : 0.0);
-      return YAML::Node(value.get<bool>());
-    }
-    if (value.is_string()) {
-      schema.set_text(scratch, key, value.get<std::string>());
-      return YAML::Node(value.get<std::string>());
-    }
-    if (value.is_array() && !value.empty() && value.size() <= 64 &&
-        std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_number(); })) {
-      const std::vector<double> list = value.get<std::vector<double>>();
-      schema.set(scratch, key, std::span<const double>(list));
-      YAML::Node n(YAML::NodeType::Sequence);
-      for (double v : list) n.push_back(v);
-      return n;
-    }
-  } catch (const params::ParameterError& e) {
-    throw RequestError(key, e.what());
-  }
-  throw RequestError(key, key + ": expected a number, true/false, a name or a list of numbers");
-}
-
-// The form's parameters as --set overrides of the case-wide block (experiment/overrides.hpp):
-// "parameters.sofc.gamma=[0.5, 0.6, ...]", applied and checked by the case reader, and recorded in
-// the run's manifest ("overrides") and argv (--set) like a command-line run's.
-experiment::Overrides parameter_overrides(const json& parameters) {
-  if (!parameters.is_object()) throw RequestError("parameters", "parameters must be an object of schema keys");
-  if (parameters.size() > kMaxParameters) throw RequestError("parameters", "too many parameters");
-  experiment::Overrides overrides;
-  for (const auto& [key, value] : parameters.items()) {
-    YAML::Emitter text;
-    text << YAML::Flow << checked_parameter(key, value);
-    overrides.push_back({"parameters." + key, text.c_str()});
-  }
-  return overrides;
 }
 
 YAML::Node case_document(const json& body, const fs::path& case_file) {
@@ -293,20 +230,7 @@ json case_list(const ServeDirs& dirs) {
 json case_description(const ServeDirs& dirs, const std::string& case_name) {
   const fs::path file = case_path(dirs, case_name);
   const experiment::CaseConfig cfg = experiment::load_case(file);
-  const auto& schema = control::controller_schema();
-  const control::ControllerConfig& c = cfg.controllers.front().config;  // the case-wide values
-  json params = json::array();
-  for (const std::string& key : kFormKeys) {
-    const auto* p = schema.find(key);
-    if (!p) continue;
-    params.push_back({{"key", key},
-                      {"unit", std::string(p->spec.unit)},
-                      {"bounds", p->spec.physical.describe()},
-                      {"meaning", std::string(p->spec.meaning)},
-                      {"source", std::string(p->spec.source)},
-                      {"list", p->shape == params::Shape::List},
-                      {"value", p->get(c)}});
-  }
+  const json form = form_parameters(cfg);
   json controllers = json::array();
   for (const auto& r : cfg.controllers) controllers.push_back(r.name);
   std::error_code ec;
@@ -316,14 +240,15 @@ json case_description(const ServeDirs& dirs, const std::string& case_name) {
           {"results_from", from},
           {"description", cfg.description},
           {"controllers", controllers},
-          {"paper_joints", c.paper_joints},
+          {"paper_joints", cfg.controllers.front().config.paper_joints},
           {"results_state", has_results},
           {"text",
            [&] {
              std::ifstream in(file);
              return std::string(std::istreambuf_iterator<char>(in), {});
            }()},
-          {"parameters", params}};
+          {"parameters", form["case_wide"]},
+          {"controller_parameters", form["controllers"]}};
 }
 
 }  // namespace armbench::dashboard

@@ -10,11 +10,14 @@
 //                                           armbench reproduce chains them), or an earlier dashboard run
 //    "cycles": 1..1000,                     override of the case's cycles
 //    "speed": 1,                            simulated s per wall s (1 = real time, 200 Hz)
-//    "parameters": {"sofc.gamma": [0.7, 0.7, 0.7, 0.7, 0.7], "rbfn.eta": 10, ...}}
+//    "parameters": {"sofc.gamma": [0.7, 0.7, 0.7, 0.7, 0.7], "rbfn.eta": 10,
+//                   "controllers.sfrbfnc.sofc.varsigma": [0.4, 0.5, 0.5, 0.5, 0.5], ...}}
 //          parameters are keys of the controller schema (docs/parameters.md), whole values (a
-//          number, true/false, a choice name or a list), case-wide (every controller).
+//          number, true/false, a choice name or a list), case-wide (every controller) or, as
+//          controllers.<name>.<key>, one controller's own (run_parameters.hpp).
 // Work   : each parameter is checked by the schema (the same bounds as the files) and becomes an
-//          override "parameters.<key>=<value>" (experiment/overrides.hpp, `armbench run --set`);
+//          override "parameters.<key>=<value>" or "controllers.<name>.<key>=<value>"
+//          (experiment/overrides.hpp, `armbench run --set`);
 //          the case (or its edited text) is written to <runs_dir>/<id>.case.yaml (model paths
 //          made absolute, initial_state_from replaced by the choice above) and read back with the
 //          overrides by the case reader and validate_case_inputs (everything `armbench run`
@@ -58,7 +61,8 @@ struct RunPlan {
 /// `serial`: the run number the id starts from (the first free <case>-NNNN at or after it is used).
 RunPlan plan_run(const nlohmann::json& body, const ServeDirs& dirs, int serial);
 
-/// The form's parameters (the paper's, per joint): key, unit, bounds, meaning and the case's values.
+/// The case for the form: its controllers, its text and the paper's parameters per joint
+/// ("parameters": case-wide, "controller_parameters": each controller's own; run_parameters.hpp).
 nlohmann::json case_description(const ServeDirs& dirs, const std::string& case_name);
 /// The case files of <cases_dir> that read as cases: [{name, description, controllers}].
 nlohmann::json case_list(const ServeDirs& dirs);

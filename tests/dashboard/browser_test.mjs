@@ -1,5 +1,5 @@
 // The dashboard page in a real browser: Debian's chromium, headless, driven by puppeteer-core,
-// against a running `armbench serve`. An invalid gamma (-1) shows its message next to the field
+// against a running `armbench serve`. An invalid gamma (-1), case-wide or one controller's own, shows its message next to the field
 // and starts nothing; Case 2 at 10x real time from the page fills the error and voltage plots of
 // every paper joint with more than a second of samples; the 3D canvas is not blank (pixel
 // variance); a screenshot is taken during the run; Stop mid-run leaves a complete output
@@ -49,8 +49,24 @@ try {
   check(status.state === "idle", `nothing started (${status.state})`);
   check(!existsSync(runs) || readdirSync(runs).length === 0, "nothing written");
 
-  // Case 2 at 10x, from the committed results' learned state, sofc and sfrbfnc, 200 cycles (100 s: the test stops it long before, even on a loaded machine).
+  // The same for a controller's own value (issue 15: per controller), next to its own field.
   await page.$eval(gamma, (e) => { e.value = "0.7"; });
+  const ownGamma = 'input[data-key="controllers.sofc.sofc.gamma"][data-i="0"]';
+  const ownShown = await page.$eval(ownGamma, (e) => e.value);
+  await page.$eval(ownGamma, (e) => { e.value = "-1"; });
+  await page.click("#start");
+  await page.waitForFunction(() => document.querySelector('[data-error-for="controllers.sofc.sofc.gamma"]').textContent.length > 0);
+  const ownMessage = await page.$eval('[data-error-for="controllers.sofc.sofc.gamma"]', (e) => e.textContent);
+  check(/\[0, inf\)/.test(ownMessage), `sofc's own gamma -1 refused next to its field: "${ownMessage}"`);
+  check(await page.$eval('[data-error-for="sofc.gamma"]', (e) => e.textContent === ""), "not next to the case-wide field");
+  check((await (await fetch(`${server.url}api/status`)).json()).state === "idle", "nothing started");
+  await page.$eval(ownGamma, (e, v) => { e.value = v; }, ownShown);
+  check(!await page.$('input[data-key="controllers.sofc.rbfn.eta"]') && !!await page.$('input[data-key="controllers.sfrbfnc.rbfn.eta"]'),
+    "each controller offers the parameters its kind uses (the RBFN's only for sfrbfnc)");
+  // sfrbfnc's own varsigma on J2, which must reach the run's manifest.
+  await page.$eval('input[data-key="controllers.sfrbfnc.sofc.varsigma"][data-i="1"]', (e) => { e.value = "0.35"; });
+
+  // Case 2 at 10x, from the committed results' learned state, sofc and sfrbfnc, 200 cycles (100 s: the test stops it long before, even on a loaded machine).
   await page.select("#speed", "10");
   await page.select("#initial-state", "results");
   await page.$eval("#cycles", (e) => { e.value = "200"; });
@@ -109,6 +125,9 @@ try {
     check(readFileSync(join(out, `learned_${c}.txt`), "utf8").length > 100, `learned_${c}.txt`);
   }
   check(manifest.initial_state_from.endsWith("results/case1"), `learned state from ${manifest.initial_state_from}`);
+  const own = (manifest.overrides ?? []).find((o) => o.startsWith("controllers.sfrbfnc.sofc.varsigma="));
+  check(own && /^controllers\.sfrbfnc\.sofc\.varsigma=\[[^,]+, 0\.35,/.test(own), `sfrbfnc's own varsigma in the manifest: ${own}`);
+  check(!(manifest.overrides ?? []).some((o) => o.startsWith("parameters.")), "no case-wide override was sent");
   await page.waitForFunction((id) => document.getElementById("runs").textContent.includes(id), {}, end.run_id);
   const links = await page.$$eval("#runs a", (as) => as.map((a) => a.getAttribute("href")));
   check(links.includes(`/runs/${end.run_id}/metrics.csv`), "the runs table links the output files");

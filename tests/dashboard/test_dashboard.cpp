@@ -147,5 +147,47 @@ TEST(RunRequest, AValidRequestWritesACaseFileThatArmbenchRunReadsBack) {
   EXPECT_EQ(plan_run({{"case", "case2"}}, dirs(runs), 1).id, "case2-0002");
 }
 
+// Issue 15: the paper's parameters per controller. controllers.<name>.<key> is that controller's
+// own value (it wins over the case-wide one), checked by the schema under the request's key.
+TEST(RunRequest, APerControllerParameterReachesOnlyThatController) {
+  const fs::path runs = scratch("request_own") / "runs";
+  const RunPlan plan = plan_run({{"case", "case2"},
+                                 {"controllers", {"sofc", "sfrbfnc"}},
+                                 {"parameters",
+                                  {{"sofc.gamma", {0.5, 0.5, 0.5, 0.5, 0.5}},
+                                   {"controllers.sfrbfnc.sofc.gamma", {0.9, 0.8, 0.7, 0.6, 0.5}}}}},
+                                dirs(runs), 1);
+  const experiment::CaseConfig cfg = experiment::load_case(plan.case_file, plan.options.overrides);
+  EXPECT_EQ(cfg.find("sfrbfnc")->config.sofc.gamma, (std::vector<double>{0.9, 0.8, 0.7, 0.6, 0.5}));
+  EXPECT_EQ(cfg.find("sofc")->config.sofc.gamma, (std::vector<double>{0.5, 0.5, 0.5, 0.5, 0.5}));
+  EXPECT_NE(std::find(plan.options.argv.begin(), plan.options.argv.end(),
+                      "controllers.sfrbfnc.sofc.gamma=[0.9, 0.8, 0.7, 0.6, 0.5]"),
+            plan.options.argv.end())
+      << "the shortest form of each number";
+  const ServeDirs d = dirs(scratch("request_own_bad") / "runs");
+  const RequestError bound = refused({{"case", "case2"}, {"parameters", {{"controllers.sofc.sofc.gamma", -1}}}}, d);
+  EXPECT_EQ(bound.field(), "controllers.sofc.sofc.gamma");
+  EXPECT_NE(std::string(bound.what()).find("[0, inf)"), std::string::npos) << bound.what();
+  EXPECT_EQ(refused({{"case", "case2"}, {"parameters", {{"controllers.nosuch.sofc.gamma", 1}}}}, d).field(),
+            "controllers.nosuch.sofc.gamma");
+  EXPECT_EQ(refused({{"case", "case2"}, {"parameters", {{"controllers.sofc", 1}}}}, d).field(), "controllers.sofc");
+}
+
+TEST(RunRequest, TheFormOffersEachControllerTheParametersItsKindUses) {
+  const json d = case_description(dirs(scratch("describe_own") / "runs"), "case2");
+  auto keys = [&](const std::string& controller) {
+    std::vector<std::string> k;
+    for (const json& p : d["controller_parameters"][controller]) k.push_back(p["key"]);
+    return k;
+  };
+  auto has = [](const std::vector<std::string>& k, const char* key) { return std::find(k.begin(), k.end(), key) != k.end(); };
+  EXPECT_TRUE(has(keys("sfrbfnc"), "rbfn.eta") && has(keys("sfrbfnc"), "sofc.gamma"));
+  EXPECT_FALSE(has(keys("sofc"), "rbfn.eta"));
+  EXPECT_TRUE(has(keys("sofc"), "sofc.varsigma") && has(keys("sofc"), "flc.beta_error"));
+  EXPECT_FALSE(has(keys("pid"), "sofc.gamma") || has(keys("pid"), "flc.beta_error"));
+  EXPECT_TRUE(has(keys("pid"), "pid.kp"));
+  EXPECT_EQ(d["parameters"].size(), 13u) << "the case-wide table keeps every form key";
+}
+
 }  // namespace
 }  // namespace armbench::dashboard
