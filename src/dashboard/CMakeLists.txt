@@ -8,6 +8,7 @@ add_library(armbench_dashboard STATIC
   live_publisher.cpp
   record_sample.cpp
   run_manager.cpp
+  run_parameters.cpp
   run_request.cpp
   serve.cpp)
 target_include_directories(armbench_dashboard PUBLIC ${PROJECT_SOURCE_DIR}/src)
