@@ -24,7 +24,7 @@ experiment::Overrides case_overrides(const experiment::Overrides& all) {
 
 HwConfig load_hw_config(const std::string& path, const experiment::Overrides& all) {
   const YamlNode root = YamlNode::load_file(path);
-  const YAML::Node tree = root.raw();  // shares root's nodes: the edits are what the reader sees
+  const YAML::Node& tree = root.raw();  // root's nodes: apply_overrides' copy shares them, so the reader sees the edits
   experiment::apply_overrides(tree, all, experiment::OverrideDocument::Hardware, YAML::Node());
   try {
     return read_hw_config(root, path);
