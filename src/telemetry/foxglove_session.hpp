@@ -28,7 +28,7 @@
 
 namespace armbench::telemetry {
 
-inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+inline constexpr std::size_t kMaxMessageBytes = std::size_t{64} * 1024;
 
 /// What serverInfo tells a client about the server.
 struct ServerIdentity {
