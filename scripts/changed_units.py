@@ -4,7 +4,8 @@
 Inputs : a built build directory (-p; its compile_commands.json and ninja's dependency log) and the
          changed files (paths relative to the repository root, one per line on stdin: git diff --name-only).
 Work   : a unit is touched when its .cpp changed or when any file it included at its last compile did
-         (ninja -t deps: the headers each object was compiled from, transitively, as the compiler saw them).
+         (ninja -t deps: the headers each object was compiled from, transitively, as the compiler saw them);
+         a unit the build has not compiled yet (no dependency record) counts as touched: nothing says it is not.
 Output : the touched units' absolute paths, one per line, sorted; exit 0 (none is not an error), 2 when the
          build directory has no compile_commands.json or no dependency log (build it first).
 """
@@ -45,12 +46,17 @@ def main():
     touched = {u for u in units.values() if u in changed}
     deps = subprocess.run(["ninja", "-C", build, "-t", "deps"], capture_output=True, text=True, check=True).stdout
     current = None
+    recorded = set()
     for line in deps.splitlines():
         if line and not line.startswith(" "):
-            current = units.get(os.path.normpath(line.split(":", 1)[0]))
+            obj, record = line.split(":", 1)
+            current = units.get(os.path.normpath(obj))
+            if current and "(VALID)" in record:
+                recorded.add(current)
         elif current and line.strip():
             if os.path.realpath(os.path.join(build, line.strip())) in changed:
                 touched.add(current)
+    touched |= set(units.values()) - recorded
     for u in sorted(touched):
         print(u)
     return 0
