@@ -84,7 +84,8 @@ add_library(armbench_rt_card STATIC
   src/zero_outputs.cpp
   src/rt_run.cpp
   src/rt_telemetry.cpp
-  src/sample_publisher.cpp)
+  src/sample_publisher.cpp
+  src/next_run.cpp)
 target_link_libraries(armbench_rt_card
   PUBLIC armbench_rt_core armbench_case armbench_control armbench_telemetry
   PRIVATE armbench_warnings)

@@ -17,6 +17,7 @@
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
 #include "rt_run.hpp"
+#include "next_run.hpp"
 #include "rt_telemetry.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
@@ -38,7 +39,8 @@ struct CliOptions {
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
-  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false;
+  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false,
+       hold = false;
   TelemetryOptions live;
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
@@ -68,7 +70,16 @@ void add_options(CLI::App& app, CliOptions& o) {
       ->capture_default_str();
   app.add_option("--telemetry-bind", o.live.bind, "address of --telemetry (default 127.0.0.1; any other needs --token)")
       ->capture_default_str();
+  app.add_flag("--telemetry-hold", o.hold,
+               "after the run keep serving, outputs at 0 V: a client's POST /api/run starts the next (until a stop signal)");
   app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
+}
+
+// The --telemetry options' usage error, or "": a case run to stream, the bind/token rule.
+std::string telemetry_usage_error(const CliOptions& o) {
+  if (!o.telemetry) return o.hold ? "--telemetry-hold needs --telemetry" : o.live.token.empty() ? "" : "--token needs --telemetry";
+  if (o.case_file.empty()) return "--telemetry streams a case run: give a case file";
+  return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
 }
 
 // A usage error of the options that CLI11 cannot express, or "" when the combination is valid.
@@ -78,9 +89,7 @@ std::string usage_error(const CliOptions& o) {
     return std::string(o.self_test ? "--self-test" : "--zero-outputs") + " takes no case file";
   if (!o.self_test && !o.zero_outputs && o.case_file.empty()) return "a case file is required (or --self-test)";
   if (!o.initial_state.empty() && o.fresh) return "--initial-state and --fresh exclude each other";
-  if (o.telemetry && o.case_file.empty()) return "--telemetry streams a case run: give a case file";
-  if (o.telemetry) return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
-  return "";
+  return telemetry_usage_error(o);
 }
 
 int dispatch(const CliOptions& o, const CLI::App& app) {
@@ -103,7 +112,11 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   RtTelemetry live(o.live);  // its threads start before the loop's thread goes real-time
   std::cout << "armbench-rt: telemetry listening on http://" << o.live.bind << ":" << live.port() << "/" << std::endl;
   opt.telemetry = &live;
-  return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  if (!o.hold) return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  NextRunGate gate(opt.case_file, opt.out);
+  live.set_gate(&gate);
+  const int code = run_case_on_hardware(opt, stop_requested(), std::cerr);
+  return hold_for_runs(opt, live, gate, code, stop_requested(), std::cerr);
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ std::string load_initial_state(const RtRunOptions& opt, const experiment::CaseCo
 // Everything that can fail on bad input: config, case, reference, controller, learned state.
 PreparedRun prepare(const RtRunOptions& opt) {
   PreparedRun p;
-  p.cfg = experiment::load_case(opt.case_file);
+  p.cfg = experiment::load_case(opt.case_file, opt.overrides);
   const experiment::ControllerRun& run = check_options(opt, p.cfg, p.name);
   const model::RobotModel robot = model::load_urdf(p.cfg.urdf.string());
   p.table = experiment::make_reference(p.cfg, experiment::joint_limits_from_model(robot));
@@ -139,6 +139,7 @@ void write_manifest(const fs::path& dir, const PreparedRun& run, const RtRunOpti
   nlohmann::json manifest = experiment::make_manifest(mi);
   manifest["armbench_output"] = experiment::output_kind_name(experiment::OutputKind::rt);
   manifest["program"] = "armbench-rt";
+  if (!opt.overrides.empty()) manifest["overrides"] = experiment::override_texts(opt.overrides);
   experiment::write_file_atomically(dir / experiment::kManifestFileName, manifest.dump(2) + "\n");
 }
 
@@ -278,7 +279,10 @@ int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic
   Pci8136Hardware hw(opt.hw);
   if (const int code = open_card(hw, OpenScope::Full, "armbench-rt: error: ", err)) return code;
   // On an early return the destructor closes the card; nothing was written.
-  if (const int code = check_start_pose(hw, opt.hw, run.reference.front(), err)) return code;
+  if (const int code = check_start_pose(hw, opt.hw, run.reference.front(), err)) {
+    if (opt.telemetry != nullptr) opt.telemetry->run_ended("failed", "the robot is not at the case's start pose", {});
+    return code;
+  }
   LiveFeed feed = live_feed(opt, run);
   announce_run(opt, run);
   const RunOutcome outcome = run_on_card(hw, run, opt, timing, record, stop, feed, err);

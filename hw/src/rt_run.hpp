@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/overrides.hpp"
 #include "hw_config.hpp"
 
 namespace armbench::hw {
@@ -48,6 +49,7 @@ struct RtRunOptions {
   std::optional<double> duration;        ///< s
   std::optional<double> rate_hz;
   bool quiet = false;
+  experiment::Overrides overrides;       ///< "parameters.<key>=<value>" edits of the case (--telemetry-hold)
   RtTelemetry* telemetry = nullptr;      ///< the live stream, or none
 };
 

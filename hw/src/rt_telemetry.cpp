@@ -81,17 +81,30 @@ telemetry::Response RtTelemetry::Server::owner_handle(RtTelemetry& owner, const 
     if (req.method() != http::verb::get) return telemetry::json_response(req, http::status::method_not_allowed, telemetry::error_body("GET"));
     return telemetry::json_response(req, http::status::ok, owner.status());
   }
-  if (path == "/api/run" || path == "/api/parameters") {
+  if (path == "/api/run") {
     if (req.method() != http::verb::post)
       return telemetry::json_response(req, http::status::method_not_allowed, telemetry::error_body("POST"));
-    const std::string reason =
-        owner.running_.load()
-            ? "a hardware run is in progress: parameters change only between runs, with every output at 0 V"
-            : "this armbench-rt process runs the case of its command line; start the next run with armbench-rt "
-              "(its case file and options are the parameters)";
-    return telemetry::json_response(req, http::status::conflict, telemetry::error_body(reason));
+    return owner.offer_run(req);
   }
   return telemetry::json_response(req, http::status::not_found, telemetry::error_body("no such endpoint"));
+}
+
+telemetry::Response RtTelemetry::offer_run(const telemetry::Request& req) {
+  NextRunGate* gate = gate_.load();
+  if (gate == nullptr) {
+    const std::string reason = running_.load() ? kRunInProgress
+                                               : "this armbench-rt process runs the case of its command line; with "
+                                                 "--telemetry-hold it takes the next run from a client";
+    return telemetry::json_response(req, http::status::conflict, telemetry::error_body(reason));
+  }
+  const json body = req.body().empty() ? json::object() : json::parse(req.body(), nullptr, false);
+  if (body.is_discarded())
+    return telemetry::json_response(req, http::status::bad_request, telemetry::error_body("malformed JSON"));
+  try {
+    return telemetry::json_response(req, http::status::ok, gate->offer(body));
+  } catch (const RunRefused& e) {
+    return telemetry::json_response(req, static_cast<http::status>(e.status()), telemetry::error_body(e.what(), e.field()));
+  }
 }
 
 RtTelemetry::RtTelemetry(const TelemetryOptions& options)

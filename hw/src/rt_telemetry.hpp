@@ -12,12 +12,12 @@
 //          HTTP/WebSocket server. A slow or closed client loses messages (bounded queues), never
 //          blocks either thread.
 // HTTP   : GET /api/status: the run status (also on /armbench/run_status, about twice a second).
-//          POST /api/run, POST /api/parameters: the run and its parameters are armbench-rt's
-//          command line; a change from a client is refused (409) with the reason: while a run is
-//          going, "parameters change only between runs, with every output at 0 V"; between runs,
-//          that this process runs one case. Anything else: 404 / 405. Same rules as serve: bound to
-//          127.0.0.1 unless --telemetry-bind with --token (exposure.hpp), bounded requests, 401
-//          without the token.
+//          POST /api/run: the next run, only with --telemetry-hold (next_run.hpp: between runs,
+//          every output at 0 V, checked before it is accepted); while a run goes it is refused
+//          (409) with the reason, "parameters change only between runs, with every output at 0 V";
+//          without --telemetry-hold, between runs too (this process runs one case). Anything
+//          else: 404 / 405. Same rules as serve: bound to 127.0.0.1 unless --telemetry-bind with
+//          --token (exposure.hpp), bounded requests, 401 without the token.
 // Status : idle -> running -> finished | stopped | tripped | failed; execution_max_us and overruns
 //          of the cycles received, ring_dropped (full ring), dropped (slow clients).
 #include <atomic>
@@ -31,7 +31,9 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/metrics.hpp"
+#include "next_run.hpp"
 #include "sample_publisher.hpp"
+#include "telemetry/http_response.hpp"
 #include "telemetry/live_sample.hpp"
 #include "telemetry/spsc_ring.hpp"
 
@@ -61,6 +63,8 @@ class RtTelemetry {
   RtTelemetry& operator=(const RtTelemetry&) = delete;
 
   unsigned short port() const noexcept { return port_; }
+  /// --telemetry-hold: POST /api/run offers the next run to `gate` (nullptr: refused).
+  void set_gate(NextRunGate* gate) noexcept { gate_ = gate; }
   SampleRing& ring() noexcept { return ring_; }
 
   /// Before the loop: the run about to start (not real-time).
@@ -71,6 +75,7 @@ class RtTelemetry {
 
  private:
   struct Server;
+  telemetry::Response offer_run(const telemetry::Request& req);
   void drain_loop();
   void drain_once();
   void publish_status();
@@ -85,6 +90,7 @@ class RtTelemetry {
   std::string state_ = "idle", message_;
   std::uint64_t ring_dropped_at_start_ = 0;
   std::atomic<bool> running_{false}, quit_{false};
+  std::atomic<NextRunGate*> gate_{nullptr};
   std::thread drain_thread_;
 };
 

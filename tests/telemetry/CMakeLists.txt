@@ -9,7 +9,7 @@ gtest_discover_tests(test_telemetry WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR
                      PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # telemetry.rt_protocol: armbench-rt --telemetry on the virtual card through the npm Foxglove client
-# (rt_protocol_test.mjs; about 6 s, one 4 s real-time run). Labels dashboard and hil.
+# (rt_protocol_test.mjs; about 10 s: real-time runs of 4, 1.5 and 1.5 s). Labels dashboard and hil.
 if(NOT ARMBENCH_FAST_TESTS_ONLY AND ARMBENCH_HAVE_WEB AND TARGET armbench-rt AND NOT ARMBENCH_PCI8136_LIB)
   add_test(NAME telemetry.rt_protocol
            COMMAND ${ARMBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/rt_protocol_test.mjs $<TARGET_FILE:armbench-rt>
