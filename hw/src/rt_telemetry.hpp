@@ -8,7 +8,7 @@
 //          is dropped and counted, the loop never waits). Two normal-priority threads, created
 //          here, before the loop's thread enters SCHED_FIFO, with every asynchronous signal
 //          blocked (the stop signals reach the main thread, signals.hpp): the drain thread pops the
-//          ring every kDrainPeriod and publishes (sample_publisher.hpp); the server thread runs the
+//          ring every kDrainPeriod (20 ms) and publishes (sample_publisher.hpp); the server thread runs the
 //          HTTP/WebSocket server. A slow or closed client loses messages (bounded queues), never
 //          blocks either thread.
 // HTTP   : GET /api/status: the run status (also on /armbench/run_status, about twice a second).
@@ -52,7 +52,9 @@ using SampleRing = telemetry::SpscRing<telemetry::LiveSample>;
 
 class RtTelemetry {
  public:
-  static constexpr auto kDrainPeriod = std::chrono::milliseconds(5);
+  /// The drain thread wakes 50 times a second (4 samples a wake-up at 200 Hz): fewer wake-ups
+  /// of the threads beside the loop's than one per cycle.
+  static constexpr auto kDrainPeriod = std::chrono::milliseconds(20);
   static constexpr auto kFlushGrace = std::chrono::milliseconds(300);  ///< at the end, for queued messages
 
   /// Binds and starts both threads; throws std::invalid_argument naming the address when it cannot

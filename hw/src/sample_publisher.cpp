@@ -18,6 +18,7 @@ void SamplePublisher::begin(TelemetryRun run, std::uint64_t epoch_ns) {
   received_.controller = run_.controller;
   received_.cycle = 1;
   received_.cartesian = !run_.tool_reference.empty();
+  received_.reserve(run_.samples);  // no growth (and no large reallocation) while the run goes
 }
 
 std::uint64_t SamplePublisher::timestamp_ns(double t) const noexcept {
@@ -31,10 +32,12 @@ void SamplePublisher::publish(telemetry::LiveSample s) {
                          ? experiment::tool_point_mm(s.reference)
                          : run_.tool_reference[std::min<std::size_t>(s.k, run_.tool_reference.size() - 1)];
   const std::uint64_t ts = timestamp_ns(s.t);
-  hub_.publish(Channel::joint_states, ts, telemetry::joint_states_payload(s));
-  hub_.publish(Channel::tracking_error, ts, telemetry::tracking_error_payload(s));
-  hub_.publish(Channel::control_voltage, ts, telemetry::control_voltage_payload(s));
-  hub_.publish(Channel::tool_pose, ts, telemetry::tool_pose_payload(s));
+  if (hub_.clients() > 0) {  // no one to send to: no payloads built
+    hub_.publish(Channel::joint_states, ts, telemetry::joint_states_payload(s));
+    hub_.publish(Channel::tracking_error, ts, telemetry::tracking_error_payload(s));
+    hub_.publish(Channel::control_voltage, ts, telemetry::control_voltage_payload(s));
+    hub_.publish(Channel::tool_pose, ts, telemetry::tool_pose_payload(s));
+  }
 
   received_.t.push_back(s.t);
   received_.reference.push_back(s.reference);

@@ -3,8 +3,9 @@
 // its ring push) with telemetry on (and one Foxglove client subscribed to every channel, decoding
 // every message as a page would) against off, measured side by side: ROUNDS rounds of one run
 // each way, the order alternating (off/on, on/off, ...) so that a drift of the machine's load
-// falls on both. Prints, per round and pooled, p99 execution and p99 wake-up latency for both and
-// the ratio on / off; writes OUT/telemetry_overhead.csv. Case 2 held by the PID baseline on the
+// falls on both; a third run per round, "idle", has telemetry on with no client (the loop's own
+// cost: the push and the drain thread, no payloads). Prints, per round and pooled, p99
+// execution and p99 wake-up latency and the ratios to off; writes OUT/telemetry_overhead.csv. Case 2 held by the PID baseline on the
 // virtual card, the supervisor's tracking-error and overrun limits relaxed as in measure_jitter
 // (a stall of the machine must not end the run being measured).
 // Usage: node hw/tools/telemetry_overhead.mjs ARMBENCH_RT [ROUNDS=5] [SECONDS=20] [OUT_DIR]
@@ -43,7 +44,8 @@ writeFileSync(join(out, "card.yaml"), `urdf: ${src}/models/rvm1_slide.urdf\nactu
 const env = { ...process.env, ARMBENCH_VPCI8136_CONFIG: join(out, "card.yaml") };
 
 /// One armbench-rt run; with telemetry, one client subscribed to every channel. Resolves with its cycles.
-function run(dir, telemetry) {
+function run(dir, mode) {
+  const telemetry = mode !== "off", subscribe = mode === "on";
   return new Promise((done, fail) => {
     const args = ["--config", join(out, "rt_measure.yaml"), join(out, "case2_pid.yaml"), "--controller", "pid",
       "--duration", String(seconds), "--out", dir, "--force", "--quiet"];
@@ -54,7 +56,7 @@ function run(dir, telemetry) {
     proc.stdout.on("data", (d) => {
       text += d;
       const m = text.match(/listening on http:\/\/[^\s]+:(\d+)\//);
-      if (!m || client) return;
+      if (!m || client || !subscribe) return;
       client = new FoxgloveClient({ ws: new WebSocket(`ws://127.0.0.1:${m[1]}/`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
       client.on("advertise", (channels) => channels.forEach((c) => client.subscribe(c.id)));
       client.on("message", ({ data }) => { JSON.parse(new TextDecoder().decode(data)); ++received; });
@@ -77,14 +79,15 @@ function p99(values) {
   return v[Math.min(v.length - 1, Math.max(0, Math.ceil(0.99 * v.length) - 1))];
 }
 
-const pooled = { off: { execution: [], latency: [] }, on: { execution: [], latency: [] } };
+const modes = ["off", "on", "idle"];
+const pooled = Object.fromEntries(modes.map((m) => [m, { execution: [], latency: [] }]));
 const rows = ["round,mode,cycles,p99_execution_us,p99_wake_latency_us,messages_received"];
-const roundRatios = [];
+const roundRatios = [], idleRatios = [];
 for (let r = 1; r <= rounds; ++r) {
-  const order = r % 2 === 1 ? ["off", "on"] : ["on", "off"];
+  const order = [["off", "on", "idle"], ["on", "idle", "off"], ["idle", "off", "on"]][(r - 1) % 3];
   const p = {};
   for (const mode of order) {
-    const res = await run(join(out, `r${r}_${mode}`), mode === "on");
+    const res = await run(join(out, `r${r}_${mode}`), mode);
     pooled[mode].execution.push(...res.execution);
     pooled[mode].latency.push(...res.latency);
     p[mode] = p99(res.execution);
@@ -93,14 +96,17 @@ for (let r = 1; r <= rounds; ++r) {
       `p99 wake-up latency ${p99(res.latency).toFixed(1)} us${mode === "on" ? `, ${res.received} messages received` : ""}`);
   }
   roundRatios.push(p.on / p.off);
+  idleRatios.push(p.idle / p.off);
 }
-const exOn = p99(pooled.on.execution), exOff = p99(pooled.off.execution);
-const laOn = p99(pooled.on.latency), laOff = p99(pooled.off.latency);
-const median = [...roundRatios].sort((a, b) => a - b)[Math.floor(roundRatios.length / 2)];
-rows.push(`all,off,${pooled.off.execution.length},${exOff.toFixed(3)},${laOff.toFixed(3)},`);
-rows.push(`all,on,${pooled.on.execution.length},${exOn.toFixed(3)},${laOn.toFixed(3)},`);
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const ex = Object.fromEntries(modes.map((m) => [m, p99(pooled[m].execution)]));
+const la = Object.fromEntries(modes.map((m) => [m, p99(pooled[m].latency)]));
+for (const m of modes) rows.push(`all,${m},${pooled[m].execution.length},${ex[m].toFixed(3)},${la[m].toFixed(3)},`);
 writeFileSync(join(out, "telemetry_overhead.csv"), rows.join("\n") + "\n");
-console.log(`pooled p99 execution: off ${exOff.toFixed(1)} us, on ${exOn.toFixed(1)} us, ratio on/off ${(exOn / exOff).toFixed(3)}` +
-  ` (per-round ratios ${roundRatios.map((x) => x.toFixed(3)).join(" ")}, median ${median.toFixed(3)})`);
-console.log(`pooled p99 wake-up latency: off ${laOff.toFixed(1)} us, on ${laOn.toFixed(1)} us, ratio ${(laOn / laOff).toFixed(3)}`);
+const fmt = (xs) => xs.map((x) => x.toFixed(3)).join(" ");
+console.log(`pooled p99 execution: off ${ex.off.toFixed(1)} us, on ${ex.on.toFixed(1)} us, idle ${ex.idle.toFixed(1)} us; ` +
+  `on/off ${(ex.on / ex.off).toFixed(3)}, idle/off ${(ex.idle / ex.off).toFixed(3)}`);
+console.log(`per-round p99 execution on/off: ${fmt(roundRatios)} (median ${median(roundRatios).toFixed(3)}); ` +
+  `idle/off: ${fmt(idleRatios)} (median ${median(idleRatios).toFixed(3)})`);
+console.log(`pooled p99 wake-up latency: off ${la.off.toFixed(1)} us, on ${la.on.toFixed(1)} us, idle ${la.idle.toFixed(1)} us`);
 console.log(`outputs: ${out}`);
