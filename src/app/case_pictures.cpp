@@ -1,6 +1,7 @@
 #include "app/case_pictures.hpp"
 
 #include <iostream>
+#include <system_error>
 
 #include "app/command_registry.hpp"
 
@@ -15,6 +16,7 @@ namespace armbench::app {
 int render_case_pictures(const std::filesystem::path& case_yaml, const std::filesystem::path& case_dir,
                          const std::string& what, bool progress) {
 #ifdef ARMBENCH_HAVE_RENDER
+  const std::filesystem::path pictures_dir = case_dir / ".pictures.partial";
   try {
     const auto model = model::load_urdf(experiment::load_case(case_yaml).urdf.string());
     render::RenderOptions ro;
@@ -24,10 +26,19 @@ int render_case_pictures(const std::filesystem::path& case_yaml, const std::file
           "[" + std::filesystem::absolute(case_dir).lexically_normal().filename().string() + "] render ";
       ro.progress = [prefix](const std::string& line) { std::cerr << prefix << line << std::endl; };
     }
+    // Into a subdirectory first, moved beside the numbers only when every picture is written: a
+    // failure (a full disk, no GL context) leaves the numbers and no partial set of pictures.
+    ro.out_dir = pictures_dir;
+    std::filesystem::create_directories(pictures_dir);
     render::write_case_renderings(model, case_dir, ro);
+    for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(pictures_dir))
+      std::filesystem::rename(e.path(), case_dir / e.path().filename());
+    std::filesystem::remove(pictures_dir);
   } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove_all(pictures_dir, ec);
     std::cerr << "armbench: error: rendering " << what << (what.empty() ? "" : " ")
-              << "failed (numbers kept): " << e.what() << "\n";
+              << "failed (numbers kept, no pictures): " << e.what() << "\n";
     return kExitRenderFailed;
   }
 #else

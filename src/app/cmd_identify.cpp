@@ -6,6 +6,7 @@
 
 #include "app/command_registry.hpp"
 
+#include "experiment/cli_support.hpp"
 #include "identify/identification.hpp"
 #include "identify/report.hpp"
 
@@ -17,7 +18,7 @@ struct IdentifyArgs {
   std::string spec, out;
   int threads = 0;
   int throughput = 0;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 std::function<int()> setup_identify(CLI::App& root) {
@@ -26,7 +27,10 @@ std::function<int()> setup_identify(CLI::App& root) {
       "identify", "Fit the plant's uncertain parameters to recorded runs or published metrics (identify spec YAML)");
   cmd->footer(armbench::app::kExitCodeFooter);
   cmd->add_option("spec", args->spec, "identification spec, e.g. experiments/identify/j3_inertia.yaml")->required();
-  cmd->add_option("--out", args->out, "output directory (replaced only when the identification succeeds)");
+  cmd->add_option("--out", args->out,
+                  "new output directory, published when the identification succeeds (an existing one only with "
+                  "--force, and only a previous identification)");
+  cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench identification");
   cmd->add_option("--threads", args->threads, "evaluation threads (default: the spec's, else every core)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--throughput", args->throughput,
@@ -43,12 +47,13 @@ std::function<int()> setup_identify(CLI::App& root) {
                 << identify::fmt(t.cpu_per_evaluation_2) << " s on 2 threads\n";
       return 0;
     }
-    if (args->out.empty()) throw std::invalid_argument("--out is required (unless --throughput)");
+    if (args->out.empty()) throw experiment::UsageError("identify: --out is required (unless --throughput)");
     identify::IdentifyOptions o;
     o.spec = args->spec;
     o.out = args->out;
     o.threads = args->threads;
     o.quiet = args->quiet;
+    o.force = args->force;
     const identify::IdentifySummary s = identify::run_identification(o);
     if (!args->quiet)
       std::cerr << "[identify] wrote " << args->out << ": objective " << identify::fmt(s.objective_before) << " -> "

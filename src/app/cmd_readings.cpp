@@ -15,7 +15,7 @@ using namespace armbench;
 struct ReadingsArgs {
   std::string file = "experiments/readings.yaml", out;
   int jobs = 2;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 std::function<int()> setup_readings(CLI::App& root) {
@@ -23,7 +23,11 @@ std::function<int()> setup_readings(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "readings", "Run every candidate reading of the paper on Case 1 and write the comparison (docs/readings.md)");
   cmd->footer(armbench::app::kExitCodeFooter);
-  cmd->add_option("--out", args->out, "output directory (replaced only when every run succeeded)")->required();
+  cmd->add_option("--out", args->out,
+                  "new output directory, published when every run succeeded (an existing one only with --force, "
+                  "and only a previous readings output)")
+      ->required();
+  cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench readings output");
   cmd->add_option("--readings", args->file, "readings YAML (default experiments/readings.yaml)");
   cmd->add_option("--jobs", args->jobs, "candidate runs in parallel (default 2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
@@ -33,6 +37,7 @@ std::function<int()> setup_readings(CLI::App& root) {
     o.out = args->out;
     o.jobs = args->jobs;
     o.quiet = args->quiet;
+    o.force = args->force;
     const std::size_t n = experiment::run_readings(o);
     if (!args->quiet) std::cerr << "[readings] wrote " << n << " rows to " << args->out << "\n";
     return 0;

@@ -4,9 +4,13 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
+#include <string_view>
 #include <system_error>
 
+#include "experiment/provenance.hpp"
 #include "experiment/results_format.hpp"
+#include "experiment/staging_dir.hpp"
 
 namespace armbench::experiment {
 
@@ -34,6 +38,14 @@ bool is_legacy_run_manifest(const nlohmann::json& j) {
   const auto tool = j.find("tool");
   if (tool != j.end() && tool->is_string() && *tool == "armbench") return true;
   return j.contains("git_commit") && j.contains("input_files");
+}
+
+/// An output without a manifest (written before it had one), recognised by its files.
+bool has_files(const fs::path& dir, std::initializer_list<std::string_view> names) {
+  std::error_code ec;
+  for (std::string_view name : names)
+    if (!fs::is_regular_file(fs::symlink_status(dir / name, ec))) return false;
+  return true;
 }
 
 /// Absolute, with "." and ".." resolved and symbolic links of the existing part followed.
@@ -87,6 +99,10 @@ const char* output_kind_name(OutputKind kind) {
       return "export";
     case OutputKind::rt:
       return "rt";
+    case OutputKind::identify:
+      return "identify";
+    case OutputKind::readings:
+      return "readings";
   }
   return "unknown";
 }
@@ -97,19 +113,31 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
     const auto it = j->find("armbench_output");
     if (it != j->end() && it->is_string()) {
       for (OutputKind k : {OutputKind::run, OutputKind::reproduce, OutputKind::render, OutputKind::sweep,
-                           OutputKind::exported, OutputKind::rt})
+                           OutputKind::exported, OutputKind::rt, OutputKind::identify, OutputKind::readings})
         if (*it == output_kind_name(k)) return k;
       return std::nullopt;
     }
     if (is_legacy_run_manifest(*j)) return OutputKind::run;
     return std::nullopt;
   }
-  std::error_code ec;
-  const bool report =
-      fs::is_regular_file(dir / kPaperComparisonFileName, ec) && fs::is_regular_file(dir / kClaimsFileName, ec);
-  const std::optional<nlohmann::json> case1 = read_manifest(dir / "case1");
-  if (report && case1 && is_legacy_run_manifest(*case1)) return OutputKind::reproduce;
+  if (has_files(dir, {kPaperComparisonFileName, kClaimsFileName})) {
+    const std::optional<nlohmann::json> case1 = read_manifest(dir / "case1");
+    if (case1 && is_legacy_run_manifest(*case1)) return OutputKind::reproduce;
+  }
+  if (has_files(dir, {kIdentifyReportFileName, kIdentifyParametersFileName, kIdentifyHistoryFileName,
+                      kIdentifyFitFileName}))
+    return OutputKind::identify;
+  if (has_files(dir, {kReadingsCsvFileName, kReadingsMarkdownFileName})) return OutputKind::readings;
   return std::nullopt;
+}
+
+void write_output_manifest(const fs::path& dir, OutputKind kind, const std::string& input_key, const fs::path& input) {
+  nlohmann::json m;
+  m["tool"] = "armbench";
+  m["armbench_output"] = output_kind_name(kind);  // what recognise_output() reads
+  m["armbench_version"] = armbench_version();
+  m[input_key] = fs::absolute(input).lexically_normal().string();
+  write_file_atomically(dir / kManifestFileName, m.dump(2) + "\n");
 }
 
 void check_output_target(const fs::path& out, OutputKind kind, bool force, const std::vector<fs::path>& inputs) {

@@ -1,6 +1,6 @@
 #pragma once
 // The `--out` policy shared by every command that writes a results directory (run, reproduce,
-// render, sweep, armbench-rt): what may be replaced, what is refused.
+// render, sweep, export, identify, readings, armbench-rt): what may be replaced, what is refused.
 //
 // Inputs : the --out path, the kind of output the command writes, whether --force was given, and
 //          every input file the command reads.
@@ -23,7 +23,7 @@
 namespace armbench::experiment {
 
 /// What a results directory holds; written as "armbench_output" into its manifest.json.
-enum class OutputKind { run, reproduce, render, sweep, exported, rt };  ///< exported: "export" (armbench export)
+enum class OutputKind { run, reproduce, render, sweep, exported, rt, identify, readings };  ///< exported: "export" 
 
 const char* output_kind_name(OutputKind kind);
 
@@ -35,10 +35,17 @@ class OutputRefused : public std::runtime_error {
 /// The kind of armbench output `dir` holds, from its manifest.json; nullopt when it is not one.
 /// Manifests written before the "armbench_output" key existed are recognised by their fields
 /// (a run: "case" with main's "tool": "armbench", or "case", "git_commit", "input_files"; a reproduction:
-/// paper_comparison.csv, claims.csv and a run manifest in case1/).
+/// paper_comparison.csv, claims.csv and a run manifest in case1/); identifications and readings
+/// written before they had a manifest by their files (report.md, parameters.csv, history.csv and
+/// fit.csv; readings.csv and readings.md).
 std::optional<OutputKind> recognise_output(const std::filesystem::path& dir);
 
 /// Throws OutputRefused unless writing `kind` to `out` is allowed by the rules above.
+/// The manifest.json of an output that has no run manifest (identify, readings): "tool",
+/// "armbench_output", "armbench_version" and the input file it was made from (`input_key`).
+void write_output_manifest(const std::filesystem::path& dir, OutputKind kind, const std::string& input_key,
+                           const std::filesystem::path& input);
+
 void check_output_target(const std::filesystem::path& out, OutputKind kind, bool force,
                          const std::vector<std::filesystem::path>& inputs);
 

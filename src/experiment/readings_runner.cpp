@@ -13,6 +13,7 @@
 #include "experiment/case_config.hpp"
 #include "experiment/controller_yaml.hpp"
 #include "experiment/metrics.hpp"
+#include "experiment/output_policy.hpp"
 #include "experiment/readings_health.hpp"
 #include "experiment/results_format.hpp"
 #include "experiment/reference.hpp"
@@ -186,6 +187,7 @@ std::size_t run_readings(const ReadingsOptions& opt) {
     std::vector<Row> more = rows_of_reading(r, base);
     for (Row& row : more) rows.push_back(std::move(row));
   }
+  check_output_target(opt.out, OutputKind::readings, opt.force, {opt.file, base.file, base.urdf, base.actuators});
   run_all(rows, static_cast<int>(cycles), base, opt.jobs, opt.quiet);
   StagingDir staging(opt.out);
   write_file_atomically(staging.path() / kReadingsCsvFileName, csv_text(rows));
@@ -195,6 +197,7 @@ std::size_t run_readings(const ReadingsOptions& opt) {
     if (r.trace)
       write_file_atomically(staging.path() / (std::string(kReadingsTracePrefix) + r.id + "_" + r.candidate + ".csv"),
                             r.trace_csv);
+  write_output_manifest(staging.path(), OutputKind::readings, "readings_file", opt.file);
   staging.commit();
   return rows.size();
 }

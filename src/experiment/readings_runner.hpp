@@ -29,6 +29,7 @@ struct ReadingsOptions {
   std::filesystem::path out;
   int jobs = 2;
   bool quiet = false;
+  bool force = false;  ///< replace a previous readings output in `out` (output_policy.hpp)
 };
 
 /// Runs every candidate and writes the outputs; returns the number of rows.

@@ -28,6 +28,12 @@ inline constexpr std::string_view kPaperComparisonFileName = "paper_comparison.c
 inline constexpr std::string_view kClaimsFileName = "claims.csv";
 inline constexpr std::string_view kResultsReadmeFileName = "README.md";
 
+// ---- an identification (armbench identify; the files its --out policy recognises) ----
+inline constexpr std::string_view kIdentifyReportFileName = "report.md";
+inline constexpr std::string_view kIdentifyParametersFileName = "parameters.csv";
+inline constexpr std::string_view kIdentifyHistoryFileName = "history.csv";
+inline constexpr std::string_view kIdentifyFitFileName = "fit.csv";
+
 // ---- the readings comparison (armbench readings, results/readings/) ----
 inline constexpr std::string_view kReadingsCsvFileName = "readings.csv";
 inline constexpr std::string_view kReadingsMarkdownFileName = "readings.md";

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "common/config_error.hpp"
+#include "common/input_file.hpp"
 #include "control/controller_factory.hpp"
+#include "experiment/learned_state.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "plant/robot_plant.hpp"
@@ -33,11 +35,7 @@ Evaluator::Evaluator(const IdentifySpec& spec) : spec_(&spec) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto& f = spec.experiments[i].initial_state_file;
     if (!f) continue;
-    std::ifstream in(*f);
-    if (!in) throw ConfigError(spec.file.string(), spec.experiments[i].line, "initial_state_file", f->string(), "cannot read");
-    std::stringstream s;
-    s << in.rdbuf();
-    initial_state_[i] = s.str();
+    initial_state_[i] = read_input_file(f->string(), experiment::kMaxLearnedStateBytes);  // regular, size-capped
   }
 }
 

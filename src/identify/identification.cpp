@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "experiment/output_policy.hpp"
 #include "experiment/staging_dir.hpp"
 #include "identify/evaluation_cache.hpp"
 #include "identify/evaluator.hpp"
@@ -24,10 +25,23 @@ int thread_count(int option, int spec) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+/// The --out policy (experiment/output_policy.hpp) with every file the spec reads as inputs.
+void check_out(const IdentifyOptions& o, const IdentifySpec& spec) {
+  std::vector<std::filesystem::path> inputs{spec.file, spec.actuators_file};
+  for (const Experiment& e : spec.experiments) {
+    inputs.insert(inputs.end(), {e.config.file, e.config.urdf, e.config.actuators});
+    if (e.initial_state_file) inputs.push_back(*e.initial_state_file);
+  }
+  for (const Target& t : spec.targets)
+    if (t.kind == TargetKind::TimeSeries) inputs.push_back(t.file);
+  experiment::check_output_target(o.out, experiment::OutputKind::identify, o.force, inputs);
+}
+
 }  // namespace
 
 IdentifySummary run_identification(const IdentifyOptions& o) {
   const IdentifySpec spec = load_identify_spec(o.spec);  // every input error surfaces here
+  check_out(o, spec);
   const Evaluator evaluator(spec);
   const ParameterSpace space(spec.parameters);
   const int threads = thread_count(o.threads, spec.optimizer.threads);
@@ -58,6 +72,7 @@ IdentifySummary run_identification(const IdentifyOptions& o) {
   in.after = evaluator.evaluate(in.best_values, true);
   in.sensitivity = sensitivity(evaluator, space, in.search.best_combination, in.search.best_x, spec.identifiability, threads);
   write_report(staging.path(), in);
+  experiment::write_output_manifest(staging.path(), experiment::OutputKind::identify, "spec", spec.file);
   staging.commit();
   cache.remove_file();
 

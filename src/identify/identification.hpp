@@ -19,6 +19,7 @@ struct IdentifyOptions {
   std::filesystem::path spec, out;
   int threads = 0;  ///< 0: the spec's optimizer.threads (0 there: every core)
   bool quiet = false;
+  bool force = false;  ///< replace a previous identification in `out` (experiment/output_policy.hpp)
 };
 
 struct IdentifySummary {

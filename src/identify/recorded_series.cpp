@@ -8,6 +8,7 @@
 
 #include "common/csv_fields.hpp"
 #include "common/config_error.hpp"
+#include "common/input_file.hpp"
 
 namespace armbench::identify {
 namespace {
@@ -66,8 +67,7 @@ std::optional<Channel> parse_channel(const std::string& name, bool metric) {
 }
 
 RecordedSeries read_recorded_series(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string(), 0, "", "", "cannot open the recorded time series");
+  std::istringstream in(read_input_file(file.string(), kMaxRecordedSeriesBytes));  // regular files only
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(file.string(), 1, "", "", "empty file (expected a header)");
   const std::vector<std::string> header = split_csv_fields(line);

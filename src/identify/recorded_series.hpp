@@ -6,6 +6,7 @@
 // Outputs: RecordedSeries (t and every column by name); Channel parsed from a column name
 //          ("J3_meas", "X_err", or "J3" for a metric); channel_value() reads the same quantity
 //          from a simulated CycleRecord. Errors: ConfigError naming the file, line and column.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -33,6 +34,10 @@ struct RecordedSeries {
   std::vector<double> t;
   std::map<std::string, std::vector<double>> columns;
 };
+
+/// The largest recorded time series read (a 60 s cycle at 200 Hz is about 2 MB): a regular file
+/// only, so /dev/zero or a FIFO named as a target is refused instead of read forever.
+inline constexpr std::uintmax_t kMaxRecordedSeriesBytes = 512u << 20;
 
 RecordedSeries read_recorded_series(const std::filesystem::path& file);
 

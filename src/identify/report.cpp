@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "experiment/results_format.hpp"
 #include "experiment/staging_dir.hpp"
 #include "identify/report_parts.hpp"
 #include "model/actuator_writer.hpp"
@@ -158,16 +159,16 @@ void write_report(const std::filesystem::path& dir, const ReportInputs& in) {
     for (const std::string& k : p.keys)
       if (k.rfind("plant.actuators.", 0) != 0) options += k + "," + fmt(get_plant_value(fitted, k)) + "\n";
   if (!options.empty()) experiment::write_file_atomically(dir / "plant_options.csv", "key,value\n" + options);
-  experiment::write_file_atomically(dir / "parameters.csv", parameters_csv(in));
+  experiment::write_file_atomically(dir / experiment::kIdentifyParametersFileName, parameters_csv(in));
   std::string combos = "combination,choices,best_objective\n";
   for (std::size_t c = 0; c < in.space->combinations(); ++c)
     combos += std::to_string(c) + ",\"" + in.space->combination_label(c) + "\"," + fmt(in.search.combination_best[c]) + "\n";
   experiment::write_file_atomically(dir / "combinations.csv", combos);
-  experiment::write_file_atomically(dir / "history.csv", history_csv(in));
-  experiment::write_file_atomically(dir / "fit.csv", fit_csv(in));
+  experiment::write_file_atomically(dir / experiment::kIdentifyHistoryFileName, history_csv(in));
+  experiment::write_file_atomically(dir / experiment::kIdentifyFitFileName, fit_csv(in));
   experiment::write_file_atomically(dir / "sensitivity.csv", sensitivity_csv(in));
   write_series(dir, in);
-  experiment::write_file_atomically(dir / "report.md", report_markdown(in));
+  experiment::write_file_atomically(dir / experiment::kIdentifyReportFileName, report_markdown(in));
 }
 
 }  // namespace armbench::identify

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/config_error.hpp"
+#include "common/input_file.hpp"
 #include "identify/identify_spec.hpp"
 #include "identify/spec_parts.hpp"
 #include "model/actuator_model.hpp"
@@ -176,13 +177,8 @@ IdentifiabilitySpec read_identifiability(const YamlNode& n) {
 IdentifySpec load_identify_spec(const std::filesystem::path& yaml) {
   IdentifySpec spec;
   spec.file = yaml;
-  {
-    std::ifstream in(yaml, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    spec.text = s.str();
-  }
-  const YamlNode root = YamlNode::load_file(yaml.string());
+  const YamlNode root = YamlNode::load_file(yaml.string());  // a regular file, size-capped (strict_yaml.hpp)
+  spec.text = read_input_file(yaml.string(), kMaxYamlBytes);
   if (!root.is_map()) throw root.error("expected a mapping (model, parameters, experiments, targets, optimizer)");
   root.only_keys({"model", "parameters", "experiments", "targets", "optimizer", "identifiability"});
   const std::filesystem::path dir = yaml.parent_path();

@@ -1,7 +1,7 @@
 # Tests of the `armbench` program itself.
 
 # The committed parameter reference is what the schemas generate (regenerate it with
-# `build/release/armbench params --out docs/parameters.md` from the repository root).
+# `build/release/armbench params --out docs/parameters.md --force` from the repository root).
 add_test(NAME ParameterReference.IsCurrent
          COMMAND armbench params --actuators ${PROJECT_SOURCE_DIR}/models/rvm1_slide.actuators.yaml
                  --check ${PROJECT_SOURCE_DIR}/docs/parameters.md)

@@ -43,6 +43,13 @@ add_test(NAME experiment.kill_reproduce
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_reproduce_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch_kill_reproduce 20)
 set_tests_properties(experiment.kill_reproduce PROPERTIES LABELS "simulation" TIMEOUT 900)
+# A full disk: run, reproduce and render into a 3 MiB tmpfs (private mount namespace; skipped
+# where mounting is not permitted): a documented status, the path named, nothing left, the
+# previous result intact.
+add_test(NAME experiment.full_disk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:armbench> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch_full_disk)
+set_tests_properties(experiment.full_disk PROPERTIES LABELS "simulation" TIMEOUT 600 SKIP_RETURN_CODE 77)
 # A fresh reproduction's files match the data dictionary (results/DATA.md), whatever is committed.
 add_test(NAME experiment.fresh_results_match_the_data_dictionary
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/results/check_results_data.py

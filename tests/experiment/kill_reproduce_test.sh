@@ -3,7 +3,8 @@
 #  - kill -9 at random instants of a reproduction over a complete earlier one, TRIALS times: --out
 #    holds either the previous result intact or the new one complete, never a mix, never nothing;
 #    beside it at most the killed run's staging directory, which the next run removes;
-#  - SIGTERM / SIGINT during `run` and `reproduce`: nothing at all is left beside --out.
+#  - SIGTERM / SIGINT during `run` and `reproduce`: nothing at all is left beside --out;
+#  - a bad case3.yaml over a complete result: refused before Case 1 runs, nothing replaced.
 # Usage: kill_reproduce_test.sh ARMBENCH_EXE SOURCE_DIR SCRATCH [TRIALS]
 set -euo pipefail
 set -m  # background jobs in their own process groups, so SIGINT is not ignored in them
@@ -26,6 +27,21 @@ frac() { awk -v d="$duration" -v f="$1" 'BEGIN { printf "%.3f", d * f }'; }
 expected=$(fingerprint "$out")
 echo "one reproduction: ${duration} s; fingerprint $expected"
 echo "written by the user" > "$out/user_note.txt"   # carried into every new tree
+
+# A bad case3.yaml over that complete result: refused before the first simulation step (no case
+# reports its simulated time), status 2 naming the file, the previous result untouched.
+bad=$scratch.bad
+rm -rf "$bad" && mkdir -p "$bad" && cp -r "$src/experiments" "$bad/" && ln -s "$src/models" "$bad/models"
+sed -i 's/^cycles: 1$/cycles: 5000/' "$bad/experiments/case3.yaml"
+rc=0
+"$exe" reproduce --experiments "$bad/experiments" --no-render --jobs 2 --out "$out" --force >"$bad/stdout" 2>"$bad/stderr" || rc=$?
+[ "$rc" = 2 ] || fail "a bad case3.yaml: exit $rc, expected 2"
+grep -q 'case3.yaml:25' "$bad/stderr" || fail "a bad case3.yaml: the message does not name case3.yaml:25: $(cat "$bad/stderr")"
+if grep -q 'simulated' "$bad/stdout" "$bad/stderr"; then fail "a bad case3.yaml: a case was simulated before it was read"; fi
+[ "$(fingerprint "$out")" = "$expected" ] || fail "a bad case3.yaml changed the previous result"
+[ -z "$(cd "$scratch" && ls -A | grep -v -x out)" ] || fail "a bad case3.yaml left something beside --out"
+rm -rf "$bad"
+echo "a bad case3.yaml: refused before any simulation, the previous result intact"
 
 check_out() {  # $1: trial
   [ -d "$out" ] || fail "trial $1: --out is gone"

@@ -112,6 +112,23 @@ TEST(OutputPolicy, TheCommittedResultsAreRecognisedAsArmbenchOutputs) {
   EXPECT_EQ(recognise_output(source_dir() / "results/case1"), OutputKind::run);
   EXPECT_EQ(recognise_output(source_dir() / "results"), OutputKind::reproduce);
   EXPECT_EQ(recognise_output(source_dir() / "experiments"), std::nullopt);
+  // An identification and a readings comparison from before they wrote a manifest: by their files.
+  EXPECT_EQ(recognise_output(source_dir() / "models/identification"), OutputKind::identify);
+  EXPECT_EQ(recognise_output(source_dir() / "results/readings"), OutputKind::readings);
+}
+
+TEST(OutputPolicy, IdentifyAndReadingsOutputsCarryTheirKind) {
+  const fs::path dir = scratch("policy_kinds");
+  for (OutputKind kind : {OutputKind::identify, OutputKind::readings}) {
+    const fs::path out = dir / output_kind_name(kind);
+    fs::create_directories(out);
+    write_output_manifest(out, kind, "input", dir / "spec.yaml");
+    EXPECT_EQ(recognise_output(out), kind);
+    expect_refused(out, kind, false, "pass --force");
+    EXPECT_NO_THROW(check_output_target(out, kind, true, {}));
+    expect_refused(out, kind == OutputKind::identify ? OutputKind::readings : OutputKind::identify, true,
+                   "not a");
+  }
 }
 
 }  // namespace

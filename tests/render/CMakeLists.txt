@@ -41,14 +41,15 @@ add_test(NAME render.cli_bad_size_fails
          COMMAND sh -c "'$<TARGET_FILE:armbench>' render --case '${ARMBENCH_FAKE_RESULTS}/case3' --size 640by480 --out '${out}_size' --model '${urdf}' 2>'${out}_size.err'; rc=$?; cat '${out}_size.err'; test $rc -ne 0 && grep -q -- '--size' '${out}_size.err'")
 set_tests_properties(render.cli_bad_size_fails PROPERTIES FIXTURES_REQUIRED render_fake_results LABELS render)
 
-# A rendering that fails inside `armbench run` (here: an ffmpeg on PATH that exits 1) keeps every
-# number: exit code 4, metrics.csv and the time series are there, and the error names the cause.
-# A run of only the PID baseline still gets its stills (the renderer picks a controller it has).
+# A rendering that fails inside `armbench run` (here: an ffmpeg on PATH that exits 1, after the
+# stills and frames of the PID baseline were drawn) keeps every number: exit code 4, metrics.csv
+# and the time series are there, and the error names the cause. The pictures are all or none
+# (app/case_pictures.hpp): no still, no frame and no partial directory is left beside the numbers.
 set(fake_bin ${CMAKE_CURRENT_BINARY_DIR}/failing_ffmpeg_bin)
 file(MAKE_DIRECTORY ${fake_bin})
 file(WRITE ${fake_bin}/ffmpeg "#!/bin/sh\necho 'ffmpeg stand-in: failing on purpose' >&2\nexit 1\n")
 file(CHMOD ${fake_bin}/ffmpeg PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 set(run_out ${CMAKE_CURRENT_BINARY_DIR}/run_render_fails)
 add_test(NAME render.run_keeps_numbers_when_rendering_fails
-         COMMAND sh -c "rm -rf '${run_out}' && PATH='${fake_bin}':\"$PATH\" '$<TARGET_FILE:armbench>' run '${PROJECT_SOURCE_DIR}/experiments/case1.yaml' --controllers pid --out '${run_out}' --quiet 2>'${run_out}.err'; rc=$?; cat '${run_out}.err'; test $rc -eq 4 && test -s '${run_out}/metrics.csv' && test -s '${run_out}/timeseries_pid_c1.csv' && test -s '${run_out}/still_start.png' && grep -q 'rendering failed (numbers kept): ffmpeg failed' '${run_out}.err'")
+         COMMAND sh -c "rm -rf '${run_out}' && PATH='${fake_bin}':\"$PATH\" '$<TARGET_FILE:armbench>' run '${PROJECT_SOURCE_DIR}/experiments/case1.yaml' --controllers pid --out '${run_out}' --quiet 2>'${run_out}.err'; rc=$?; cat '${run_out}.err'; test $rc -eq 4 && test -s '${run_out}/metrics.csv' && test -s '${run_out}/timeseries_pid_c1.csv' && test ! -e '${run_out}/still_start.png' && test ! -e '${run_out}/frames' && test ! -e '${run_out}/.pictures.partial' && grep -q 'rendering failed (numbers kept, no pictures): ffmpeg failed' '${run_out}.err'")
 set_tests_properties(render.run_keeps_numbers_when_rendering_fails PROPERTIES LABELS render)
