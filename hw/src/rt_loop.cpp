@@ -84,7 +84,19 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     }
     const long long end = monotonic_ns();
     deadline += period_ns;
-    consecutive_overruns = timing.record(wake, end, deadline) ? consecutive_overruns + 1 : 0;
+    if (timing.record(wake, end, deadline)) {
+      // Deadlines this cycle ran past are skipped, each counted as missed, rather than caught up:
+      // after a stall (here the VM stalls up to ~100 ms) catching up would run the missed cycles
+      // back to back, reads microseconds apart that feed the controller and the encoder-jump
+      // check a burst of samples (the virtual card's plant moves in whole physics steps, so one
+      // such read showed 6 counts in 14 us: a false encoder-jump trip). The next cycle waits
+      // for the first deadline still ahead; the watchdog sees every missed one.
+      const long long missed = (end - deadline) / period_ns + 1;
+      deadline += (missed - 1) * period_ns;
+      consecutive_overruns += static_cast<int>(missed);
+    } else {
+      consecutive_overruns = 0;
+    }
     record_cycle(record, controller, k, period_s, ref, in, command);
     result.cycles = k + 1;
   }

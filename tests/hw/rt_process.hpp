@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
+#include <string>
 #include <thread>
 
 #include "hil_support.hpp"
@@ -32,6 +34,46 @@ inline fs::path write_card_config(const fs::path& dir, const std::string& extra)
   return dir / "card.yaml";
 }
 
+/// The shipped rt.yaml (its actuator path made absolute) with the two checks a stall of the test
+/// machine trips relaxed: the default of these process tests.
+///
+/// Why: this shared machine is a VM without an RT kernel; it stalls now and then for up to about
+/// 100 ms, SCHED_FIFO or not (hw/README.md, the jitter figures). During a stall the virtual card's
+/// robot moves on under the last command (its plant follows the wall clock, as a real robot would)
+/// while the loop's reference index stands still, so the first cycle after it sees that lag as a
+/// tracking error (a 100 ms stall in Case 2 is about 35 mm on J1 against the 25 mm trip: seen as
+/// `RtTrips.ACounterWrapIsNotAJump` exiting 13 under load), and the watchdog counts its missed
+/// deadlines (5 in a row). A stall is then reported as the outcome of a test about something
+/// else. Both checks keep the shipped values in the tests that are about them
+/// (RtTrips.OverrunWatchdog, RtTrips.StuckOutputTripsAndIsReportedAsNotAtZero, and SupervisorTest
+/// in test_rt_core.cpp); here the watchdog allows 100 missed deadlines (0.5 s) and the tracking
+/// trips are ten times the shipped ones (250 mm on J1, 150 deg on J2..J6). Soft limits, speeds,
+/// switches, alarm and read-back keep the shipped values.
+inline std::string stall_tolerant_config_text() {
+  std::string cfg = slurp(kShippedConfig);
+  const std::string models = "actuators: ../../models/";
+  cfg.replace(cfg.find(models), models.size(), "actuators: " ARMBENCH_SOURCE_DIR "/models/");
+  const std::string watchdog = "max_consecutive_overruns: 5";
+  cfg.replace(cfg.find(watchdog), watchdog.size(), "max_consecutive_overruns: 100");
+  const std::string key = "max_tracking_error: ";
+  for (std::size_t p = cfg.find(key); p != std::string::npos; p = cfg.find(key, p + key.size())) {
+    const std::size_t v = p + key.size(), end = cfg.find(',', v);
+    cfg.replace(v, end - v, std::to_string(std::stoi(cfg.substr(v, end - v)) * 10));
+  }
+  return cfg;
+}
+
+/// stall_tolerant_config_text() in a file of this test process (ctest may run tests in parallel).
+inline const std::string& stall_tolerant_config() {
+  static const std::string path = [] {
+    const fs::path file = fs::path(ARMBENCH_TEST_SCRATCH) / ("rt_stall_tolerant_" + std::to_string(getpid()) + ".yaml");
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << stall_tolerant_config_text();
+    return file.string();
+  }();
+  return path;
+}
+
 inline std::string rt_command(const fs::path& dir, const std::string& args, const std::string& hw_config) {
   return "ARMBENCH_VPCI8136_CONFIG='" + (dir / "card.yaml").string() + "' exec '" ARMBENCH_RT_EXE "' --config '" +
          hw_config + "' " + args;
@@ -46,7 +88,7 @@ struct RtRun {
 
 /// Runs armbench-rt to its end in a fresh scratch directory `name`.
 inline RtRun run_rt(const std::string& name, const std::string& card_extra, const std::string& args,
-                    const std::string& hw_config = kShippedConfig) {
+                    const std::string& hw_config = stall_tolerant_config()) {
   RtRun r;
   r.dir = scratch(name);
   write_card_config(r.dir, card_extra);
@@ -57,7 +99,8 @@ inline RtRun run_rt(const std::string& name, const std::string& card_extra, cons
 }
 
 /// armbench-rt started in the background in `dir` (card config already written); output in output.txt.
-inline pid_t start_rt(const fs::path& dir, const std::string& args, const std::string& hw_config = kShippedConfig) {
+inline pid_t start_rt(const fs::path& dir, const std::string& args,
+                      const std::string& hw_config = stall_tolerant_config()) {
   const std::string cmd = rt_command(dir, args, hw_config) + " > '" + (dir / "output.txt").string() + "' 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {

@@ -90,7 +90,8 @@ TEST(RtTrips, StuckOutputTripsAndIsReportedAsNotAtZero) {
   // the 0 V written then does not reach the output, and the read-back says so (exit 18, not 13).
   const fs::path out = scratch("stuck_out") / "out";
   const RtRun r =
-      run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n", case2_args(out, 3.0));
+      run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n", case2_args(out, 3.0),
+             kShippedConfig);  // the shipped tracking trip is what stops the runaway
   EXPECT_EQ(r.code, kExitOutputNotZero) << r.output;
   EXPECT_NE(r.output.find("tracking error too large (axis J6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("D/A channel 5 (J6) reads 7.998 V after 0 V was written"), std::string::npos) << r.output;
@@ -103,7 +104,8 @@ TEST(RtTrips, StuckOutputTripsAndIsReportedAsNotAtZero) {
 TEST(RtTrips, OverrunWatchdog) {
   // Every cycle's digital-input read takes 12 ms from t = 0.4 s: each cycle misses its deadline.
   const fs::path out = scratch("overrun_out") / "out";
-  const RtRun r = run_rt("overrun", "faults: [{kind: delay, t: 0.4, seconds: 0.012}]\n", case2_args(out, 2.0));
+  const RtRun r = run_rt("overrun", "faults: [{kind: delay, t: 0.4, seconds: 0.012}]\n", case2_args(out, 2.0),
+                         kShippedConfig);  // the shipped watchdog: 5 in a row
   EXPECT_EQ(r.code, kExitOverrun) << r.output;
   expect_safe_stop(r, "fault:delay", false);
   const std::string run = slurp(out / "run.txt");
@@ -113,12 +115,10 @@ TEST(RtTrips, OverrunWatchdog) {
 TEST(RtTrips, SoftLimit) {
   // A config whose J1 soft limit sits 5 mm past the start: Case 2 drives J1 from -430 to +200 mm.
   const fs::path dir = scratch("soft_cfg");
-  std::string cfg = slurp(ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml");
+  std::string cfg = stall_tolerant_config_text();
   const std::string from = "soft_lower: -495, soft_upper: 495";
   ASSERT_NE(cfg.find(from), std::string::npos);
   cfg.replace(cfg.find(from), from.size(), "soft_lower: -495, soft_upper: -425");
-  const std::string models = "actuators: ../../models/";
-  cfg.replace(cfg.find(models), models.size(), "actuators: " ARMBENCH_SOURCE_DIR "/models/");
   std::ofstream(dir / "rt.yaml") << cfg;
   const RtRun r = run_rt("soft", "", case2_args(scratch("soft_out") / "out", 2.5), (dir / "rt.yaml").string());
   EXPECT_EQ(r.code, kExitSoftLimit) << r.output;
