@@ -16,9 +16,12 @@
 #include "experiment/output_policy.hpp"
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
+#include "rt_overrides.hpp"
 #include "rt_run.hpp"
+#include "rt_telemetry.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
+#include "telemetry/exposure.hpp"
 #include "zero_outputs.hpp"
 
 #ifndef ARMBENCH_RT_DEFAULT_CONFIG
@@ -36,7 +39,9 @@ struct CliOptions {
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
-  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false;
+  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false;
+  TelemetryOptions live;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE (rt_overrides.hpp)
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
 
@@ -59,6 +64,18 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--duration", o.duration, "seconds to run: shorter cuts the reference, longer holds its end");
   app.add_option("--rate", o.rate, "control rate in Hz (default: the case's control_rate_hz)");
   app.add_flag("-q,--quiet", o.quiet, "no summary line on success");
+  app.add_flag("--telemetry", o.telemetry,
+               "stream the loop live (Foxglove WebSocket, the channels of armbench serve) at http://BIND:PORT/");
+  app.add_option("--telemetry-port", o.live.port, "TCP port of --telemetry (0: any free one, printed)")
+      ->capture_default_str();
+  app.add_option("--telemetry-bind", o.live.bind, "address of --telemetry (default 127.0.0.1; any other needs --token)")
+      ->capture_default_str();
+  app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
+  app.add_option("--set", o.sets,
+                 "KEY=VALUE, repeatable: rt.<key> overrides the hardware configuration (rt.start_tolerance, "
+                 "rt.axes[2].max_tracking_error), any other key the case (seed, controllers.pid.pid.kp, "
+                 "parameters.sofc.gamma); validated like the files, listed in manifest.json")
+      ->allow_extra_args(false);
 }
 
 // A usage error of the options that CLI11 cannot express, or "" when the combination is valid.
@@ -68,11 +85,17 @@ std::string usage_error(const CliOptions& o) {
     return std::string(o.self_test ? "--self-test" : "--zero-outputs") + " takes no case file";
   if (!o.self_test && !o.zero_outputs && o.case_file.empty()) return "a case file is required (or --self-test)";
   if (!o.initial_state.empty() && o.fresh) return "--initial-state and --fresh exclude each other";
+  if (o.telemetry && o.case_file.empty()) return "--telemetry streams a case run: give a case file";
+  if (o.telemetry) return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
   return "";
 }
 
 int dispatch(const CliOptions& o, const CLI::App& app) {
-  const HwConfig hw = load_hw_config(o.config_file);
+  const armbench::experiment::Overrides overrides = parse_rt_overrides(o.sets);
+  const HwConfig hw = load_hw_config(o.config_file, overrides);
+  if ((o.self_test || o.zero_outputs) && !case_overrides(overrides).empty())
+    throw std::invalid_argument("--set " + case_overrides(overrides).front().key + ": a case key, and " +
+                                (o.self_test ? "--self-test" : "--zero-outputs") + " runs no case (only rt.* keys)");
   if (o.zero_outputs) return run_zero_outputs(hw, std::cout, std::cerr);
   if (o.self_test) return run_self_test(hw, std::cout, std::cerr);
   RtRunOptions opt;
@@ -84,9 +107,14 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   opt.out = o.out;
   opt.force = o.force;
   opt.argv = o.argv;
+  opt.overrides = overrides;
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;
+  if (!o.telemetry) return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  RtTelemetry live(o.live);  // its threads start before the loop's thread goes real-time
+  std::cout << "armbench-rt: telemetry listening on http://" << o.live.bind << ":" << live.port() << "/" << std::endl;
+  opt.telemetry = &live;
   return run_case_on_hardware(opt, stop_requested(), std::cerr);
 }
 
