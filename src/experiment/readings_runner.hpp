@@ -34,6 +34,7 @@ struct ReadingsOptions {
   Overrides overrides;  ///< --set: edits of the base case (and its actuator file) under every candidate; named in readings.md
   int jobs = 2;
   bool quiet = false;
+  bool force = false;  ///< replace a previous readings output in `out` (output_policy.hpp)
 };
 
 /// Runs every candidate and writes the outputs; returns the number of rows.

@@ -22,6 +22,7 @@ struct IdentifyOptions {
   experiment::Overrides overrides;  ///< --set (identify_spec.hpp: every experiment's case, the starting model)
   int threads = 0;  ///< 0: the spec's optimizer.threads (0 there: every core)
   bool quiet = false;
+  bool force = false;  ///< replace a previous identification in `out` (experiment/output_policy.hpp)
 };
 
 struct IdentifySummary {
