@@ -47,10 +47,10 @@ void RunManager::start(RunPlan plan) {
   runs_.push_back(std::move(s));
   running_ = true;
   ++serial_;
-  thread_ = std::thread([this, plan = std::move(plan)]() mutable { run(std::move(plan)); });
+  thread_ = std::thread([this, plan = std::move(plan)]() { run(plan); });
 }
 
-void RunManager::run(RunPlan plan) {
+void RunManager::run(const RunPlan& plan) {
   publish_status();
   std::string state = "finished", message;
   try {

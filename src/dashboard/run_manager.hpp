@@ -59,7 +59,7 @@ class RunManager {
     std::vector<std::string> controllers;
     double simulated_s = 0.0, wall_s = 0.0;
   };
-  void run(RunPlan plan);
+  void run(const RunPlan& plan);  // plan: held by the run thread's lambda
   nlohmann::json status_locked() const;
 
   telemetry::StreamHub& hub_;
