@@ -29,9 +29,10 @@ void record_cycle(experiment::CycleRecord& record, std::size_t n, std::size_t k,
 // ~100 ms) catching up ran the missed cycles back to back: reads microseconds apart that fed the
 // controller and the encoder-jump check a burst of samples (the virtual card's plant moves in
 // whole 0.5 ms physics steps: one such pair of reads showed 6 counts of J1 in 14 us, a false
-// encoder-jump trip). Moves `deadline` to the first one still ahead; returns how many were missed.
+// encoder-jump trip). Moves `deadline` to the first one at least half a period after `end` (so
+// the next read is never microseconds after this one); returns how many were skipped.
 int skip_missed_deadlines(long long end, long long& deadline, long long period_ns) noexcept {
-  const long long missed = (end - deadline) / period_ns + 1;
+  const long long missed = (end + period_ns / 2 - deadline) / period_ns + 1;
   deadline += missed * period_ns;
   return static_cast<int>(missed);
 }

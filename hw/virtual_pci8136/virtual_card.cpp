@@ -112,6 +112,9 @@ void VirtualCard::activate(const FaultInjection& f, double t) {
     case FaultInjection::Kind::Delay:
       delay_seconds_ = f.seconds;
       break;
+    case FaultInjection::Kind::Stall:
+      stall_seconds_ = f.seconds;
+      break;
     case FaultInjection::Kind::Crash:
       // The log up to here is written first (the test reads what the program drove before it died).
       flush_log();
@@ -298,6 +301,10 @@ I16 VirtualCard::d_input_a(I16 card, I32* value) {
   *value = input_bits();
   // Injected overrun: this call takes `delay_seconds_` (a slow bus / driver), once per cycle.
   if (delay_seconds_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_seconds_));
+  if (stall_seconds_ > 0) {  // once: the plant moves on by the wall clock meanwhile
+    std::this_thread::sleep_for(std::chrono::duration<double>(stall_seconds_));
+    stall_seconds_ = 0;
+  }
   return ERR_NoError;
 }
 

@@ -121,6 +121,7 @@ class VirtualCard {
   std::array<bool, kCardAxes> forced_pel_{}, forced_mel_{};
   bool forced_alarm_ = false;
   double delay_seconds_ = 0.0;
+  double stall_seconds_ = 0.0;  ///< a one-shot stall, consumed by the next D_InputA
   std::vector<CardLogEntry> log_;
   int writes_ = 0;
 };

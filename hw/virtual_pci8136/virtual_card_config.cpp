@@ -29,6 +29,8 @@ const char* to_string(FaultInjection::Kind kind) {
       return "stuck_output";
     case FaultInjection::Kind::Delay:
       return "delay";
+    case FaultInjection::Kind::Stall:
+      return "stall";
     case FaultInjection::Kind::Crash:
       return "crash";
   }
@@ -98,16 +100,16 @@ FaultInjection parse_fault(const YamlNode& f) {
     out.kind = FaultInjection::Kind::StuckOutput;
     out.channel = integer_in(f, "channel", 0, kCardAxes - 1, 0);
     out.volts = f.number("volts");
-  } else if (kind == "delay") {
+  } else if (kind == "delay" || kind == "stall") {
     f.only_keys({"kind", "t", "seconds"});
-    out.kind = FaultInjection::Kind::Delay;
+    out.kind = kind == "delay" ? FaultInjection::Kind::Delay : FaultInjection::Kind::Stall;
     out.seconds = f.positive("seconds");
   } else if (kind == "crash") {
     f.only_keys({"kind", "t", "signal"});
     out.kind = FaultInjection::Kind::Crash;
     out.signal = crash_signal(f.at("signal"));
   } else {
-    throw f.at("kind").error("expected one of limit_switch, alarm, encoder_jump, stuck_output, delay, crash");
+    throw f.at("kind").error("expected one of limit_switch, alarm, encoder_jump, stuck_output, delay, stall, crash");
   }
   return out;
 }

@@ -40,6 +40,8 @@
 //       encoder_jump {axis, counts}              adds `counts` to that counter once
 //       stuck_output {channel, volts}            the D/A channel holds `volts` whatever is written
 //       delay        {seconds}                   every _8136_D_InputA call then sleeps `seconds`
+//       stall        {seconds}                   the next _8136_D_InputA call sleeps `seconds`,
+//                                                once (a stall of the machine, the robot moving on)
 //       crash        {signal: SEGV|ABRT|FPE|BUS}  the I/O call raises the signal (test only: the
 //                                                program's crash handler must set 0 V)
 #include <array>
@@ -53,14 +55,14 @@
 namespace armbench::hw {
 
 struct FaultInjection {
-  enum class Kind { LimitSwitch, Alarm, EncoderJump, StuckOutput, Delay, Crash } kind = Kind::Alarm;
+  enum class Kind { LimitSwitch, Alarm, EncoderJump, StuckOutput, Delay, Stall, Crash } kind = Kind::Alarm;
   double t = 0.0;           ///< card seconds since _8136_Initial
   int axis = 0;             ///< limit_switch, encoder_jump
   bool plus_side = true;    ///< limit_switch
   std::int64_t counts = 0;  ///< encoder_jump
   int channel = 0;          ///< stuck_output
   double volts = 0.0;       ///< stuck_output
-  double seconds = 0.0;     ///< delay
+  double seconds = 0.0;     ///< delay, stall
   int signal = 0;           ///< crash: SIGSEGV, SIGABRT, SIGFPE or SIGBUS
 };
 

@@ -60,6 +60,15 @@ std::string utc_now() {
   return buf;
 }
 
+/// The source tree's git state, asked once per process (provenance.hpp): it describes the tree a
+/// command was started in, and each of its four `git` calls stats the whole work tree. Asked per
+/// manifest (one per case and one for the reproduction) it cost 11 % of a numbers-only
+/// reproduction's CPU and 20 % of its wall time (issue 12's side-by-side measurement).
+static const nlohmann::json& source_git_state() {
+  static const nlohmann::json state = git_state(ARMBENCH_SOURCE_DIR);
+  return state;
+}
+
 nlohmann::json make_manifest(const ManifestInputs& in) {
   nlohmann::json j;
   j["tool"] = "armbench";
@@ -68,7 +77,7 @@ nlohmann::json make_manifest(const ManifestInputs& in) {
   j["case"] = in.case_name;
   j["argv"] = in.argv;
   if (!in.argv.empty()) j["command_line"] = join_command_line(in.argv);
-  j["git"] = git_state(ARMBENCH_SOURCE_DIR);
+  j["git"] = source_git_state();
   j["git_commit"] = j["git"]["commit"];
   j["build"] = build_info();
   j["machine"] = machine_info();

@@ -8,7 +8,8 @@
 // Output : JSON with the stable identification "tool": "armbench" and "format_version" (kManifest-
 //          FormatVersion; raised when a results file format changes), "armbench_version", the exact
 //          "argv" and a shell-quoted "command_line", "git" (provenance.hpp: commit, describe
-//          --dirty, the diff's hash), "git_commit" (the same commit, kept for older readers),
+//          --dirty, the diff's hash; read once per process), "git_commit" (the same commit,
+//          kept for older readers),
 //          "build" (compiler, flags, build type), "machine" (CPU model, cores, OS), SHA-256 (OpenSSL
 //          EVP) of every input file, the seed, library versions (Eigen from its headers; yaml-cpp,
 //          urdfdom, Bullet from pkg-config at configure time), "resolved_configuration", the wall

@@ -112,6 +112,28 @@ TEST(RtTrips, OverrunWatchdog) {
   EXPECT_NE(run.find("overrun watchdog"), std::string::npos) << run;
 }
 
+TEST(RtTrips, AStallIsSkippedNotCaughtUp) {
+  // One read stalls for 100 ms (what this VM does now and then): the robot moves on, the loop's
+  // next deadlines pass. The deadlines it missed are skipped, not run back to back: no period of
+  // microseconds after the stall (they were about 16 us, and one such pair of reads tripped the
+  // encoder-jump check on the virtual card's stepped plant), and the run completes.
+  const fs::path out = scratch("stall_out") / "out";
+  const RtRun r = run_rt("stall", "faults: [{kind: stall, t: 0.4, seconds: 0.1}]\n", case2_args(out, 1.5));
+  EXPECT_EQ(r.code, kExitOk) << r.output;
+  std::ifstream cycles(out / "timing_cycles.csv");
+  std::string line;
+  std::getline(cycles, line);
+  int late = 0, bursts = 0;
+  while (std::getline(cycles, line)) {  // cycle,t_wake_s,period_us,... (cycle 0 has no period)
+    if (line.rfind("0,", 0) == 0) continue;
+    const double period_us = std::stod(line.substr(line.find(',', line.find(',') + 1) + 1));
+    late += period_us > 50000.0;
+    bursts += period_us < 200.0;
+  }
+  EXPECT_EQ(late, 1) << "the stall shows as one long period";
+  EXPECT_EQ(bursts, 0) << "missed cycles were run back to back";
+}
+
 TEST(RtTrips, SoftLimit) {
   // A config whose J1 soft limit sits 5 mm past the start: Case 2 drives J1 from -430 to +200 mm.
   const fs::path dir = scratch("soft_cfg");
