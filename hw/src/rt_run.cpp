@@ -280,7 +280,10 @@ int run_case_on_hardware(const RtRunOptions& opt, const volatile std::sig_atomic
   Pci8136Hardware hw(opt.hw);
   if (const int code = open_card(hw, OpenScope::Full, "armbench-rt: error: ", err)) return code;
   // On an early return the destructor closes the card; nothing was written.
-  if (const int code = check_start_pose(hw, opt.hw, run.reference.front(), err)) return code;
+  if (const int code = check_start_pose(hw, opt.hw, run.reference.front(), err)) {
+    if (opt.telemetry != nullptr) opt.telemetry->run_ended("failed", "the robot is not at the case's start pose", {});
+    return code;
+  }
   LiveFeed feed = live_feed(opt, run);
   announce_run(opt, run);
   const RunOutcome outcome = run_on_card(hw, run, opt, timing, record, stop, feed, err);

@@ -46,11 +46,11 @@ struct RtRunOptions {
   std::filesystem::path out = "rt_out";  ///< the --out policy of armbench (experiment/output_policy.hpp)
   bool force = false;                    ///< replace a previous armbench-rt output at `out`
   std::vector<std::string> argv;         ///< the program's argv, for manifest.json
-  experiment::Overrides overrides;       ///< --set, all of them (rt.* already applied to `hw`), for the case and manifest.json
+  experiment::Overrides overrides;       ///< --set (rt.* already in `hw`), then a held run's edits
   std::optional<double> duration;        ///< s
   std::optional<double> rate_hz;
   bool quiet = false;
-  RtTelemetry* telemetry = nullptr;      ///< the live stream, or none
+  RtTelemetry* telemetry = nullptr;  ///< the live stream, or none
 };
 
 int run_case_on_hardware(const RtRunOptions& options, const volatile std::sig_atomic_t& stop, std::ostream& err);

@@ -201,7 +201,7 @@ CaseConfig load_case(const fs::path& yaml, const Overrides& overrides) {
   if (overrides.empty()) return read_case(root, yaml);
   refuse_document(overrides, OverrideDocument::Hardware,
                   "an armbench-rt hardware-configuration key (rt.yaml); only armbench-rt takes rt.*");
-  const YAML::Node tree = root.raw();  // shares root's nodes: the edits are what read_case sees
+  const YAML::Node& tree = root.raw();  // root's nodes: apply_overrides' copy shares them, so read_case sees the edits
   if (!tree.IsMap()) throw root.error("a case file must be a mapping");
   apply_overrides(tree, overrides);
   try {
@@ -217,7 +217,7 @@ model::ActuatorSet load_actuators(const fs::path& yaml, const Overrides& overrid
   const YamlNode root = YamlNode::load_file(yaml.string());
   if (overrides.empty()) return model::read_actuators(root);
   // controllers.<name> overrides are not consulted here: the case document is not needed.
-  const YAML::Node tree = root.raw();
+  const YAML::Node& tree = root.raw();
   const YAML::Node no_case;
   apply_overrides(tree, overrides, OverrideDocument::Actuators, no_case);
   try {
