@@ -63,8 +63,9 @@ try {
   await page.$eval(ownGamma, (e, v) => { e.value = v; }, ownShown);
   check(!await page.$('input[data-key="controllers.sofc.rbfn.eta"]') && !!await page.$('input[data-key="controllers.sfrbfnc.rbfn.eta"]'),
     "each controller offers the parameters its kind uses (the RBFN's only for sfrbfnc)");
-  // sfrbfnc's own varsigma on J2, which must reach the run's manifest.
-  await page.$eval('input[data-key="controllers.sfrbfnc.sofc.varsigma"][data-i="1"]', (e) => { e.value = "0.35"; });
+  // sfrbfnc's own initial RBFN weight, which must reach the run's manifest (the run starts from
+  // the learned network of results/case1, so the screenshot still shows the case as committed).
+  await page.$eval('input[data-key="controllers.sfrbfnc.rbfn.initial_weight"][data-i="0"]', (e) => { e.value = "0.25"; });
 
   // Case 2 at 10x, from the committed results' learned state, sofc and sfrbfnc, 200 cycles (100 s: the test stops it long before, even on a loaded machine).
   await page.select("#speed", "10");
@@ -125,8 +126,8 @@ try {
     check(readFileSync(join(out, `learned_${c}.txt`), "utf8").length > 100, `learned_${c}.txt`);
   }
   check(manifest.initial_state_from.endsWith("results/case1"), `learned state from ${manifest.initial_state_from}`);
-  const own = (manifest.overrides ?? []).find((o) => o.startsWith("controllers.sfrbfnc.sofc.varsigma="));
-  check(own && /^controllers\.sfrbfnc\.sofc\.varsigma=\[[^,]+, 0\.35,/.test(own), `sfrbfnc's own varsigma in the manifest: ${own}`);
+  const own = manifest.overrides ?? [];
+  check(own.includes("controllers.sfrbfnc.rbfn.initial_weight=0.25"), `sfrbfnc's own initial weight in the manifest: ${own}`);
   check(!(manifest.overrides ?? []).some((o) => o.startsWith("parameters.")), "no case-wide override was sent");
   await page.waitForFunction((id) => document.getElementById("runs").textContent.includes(id), {}, end.run_id);
   const links = await page.$$eval("#runs a", (as) => as.map((a) => a.getAttribute("href")));
