@@ -18,8 +18,11 @@
 #include "pci8136_backend.hpp"
 #include "rt_overrides.hpp"
 #include "rt_run.hpp"
+#include "next_run.hpp"
+#include "rt_telemetry.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
+#include "telemetry/exposure.hpp"
 #include "zero_outputs.hpp"
 
 #ifndef ARMBENCH_RT_DEFAULT_CONFIG
@@ -37,7 +40,9 @@ struct CliOptions {
   std::string config_file = ARMBENCH_RT_DEFAULT_CONFIG;
   std::string case_file, controller, initial_state, out = "rt_out";
   double duration = 0.0, rate = 0.0;
-  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false;
+  bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false,
+       hold = false;
+  TelemetryOptions live;
   std::vector<std::string> sets;  ///< --set KEY=VALUE (rt_overrides.hpp)
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
@@ -61,11 +66,27 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--duration", o.duration, "seconds to run: shorter cuts the reference, longer holds its end");
   app.add_option("--rate", o.rate, "control rate in Hz (default: the case's control_rate_hz)");
   app.add_flag("-q,--quiet", o.quiet, "no summary line on success");
+  app.add_flag("--telemetry", o.telemetry,
+               "stream the loop live (Foxglove WebSocket, the channels of armbench serve) at http://BIND:PORT/");
+  app.add_option("--telemetry-port", o.live.port, "TCP port of --telemetry (0: any free one, printed)")
+      ->capture_default_str();
+  app.add_option("--telemetry-bind", o.live.bind, "address of --telemetry (default 127.0.0.1; any other needs --token)")
+      ->capture_default_str();
+  app.add_flag("--telemetry-hold", o.hold,
+               "after the run keep serving, outputs at 0 V: a client's POST /api/run starts the next (until a stop signal)");
+  app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
   app.add_option("--set", o.sets,
                  "KEY=VALUE, repeatable: rt.<key> overrides the hardware configuration (rt.start_tolerance, "
                  "rt.axes[2].max_tracking_error), any other key the case (seed, controllers.pid.pid.kp, "
                  "parameters.sofc.gamma); validated like the files, listed in manifest.json")
       ->allow_extra_args(false);
+}
+
+// The --telemetry options' usage error, or "": a case run to stream, the bind/token rule.
+std::string telemetry_usage_error(const CliOptions& o) {
+  if (!o.telemetry) return o.hold ? "--telemetry-hold needs --telemetry" : o.live.token.empty() ? "" : "--token needs --telemetry";
+  if (o.case_file.empty()) return "--telemetry streams a case run: give a case file";
+  return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
 }
 
 // A usage error of the options that CLI11 cannot express, or "" when the combination is valid.
@@ -75,7 +96,7 @@ std::string usage_error(const CliOptions& o) {
     return std::string(o.self_test ? "--self-test" : "--zero-outputs") + " takes no case file";
   if (!o.self_test && !o.zero_outputs && o.case_file.empty()) return "a case file is required (or --self-test)";
   if (!o.initial_state.empty() && o.fresh) return "--initial-state and --fresh exclude each other";
-  return "";
+  return telemetry_usage_error(o);
 }
 
 int dispatch(const CliOptions& o, const CLI::App& app) {
@@ -99,7 +120,15 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;
-  return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  if (!o.telemetry) return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  RtTelemetry live(o.live);  // its threads start before the loop's thread goes real-time
+  std::cout << "armbench-rt: telemetry listening on http://" << o.live.bind << ":" << live.port() << "/" << std::endl;
+  opt.telemetry = &live;
+  if (!o.hold) return run_case_on_hardware(opt, stop_requested(), std::cerr);
+  NextRunGate gate(opt.case_file, opt.out);
+  live.set_gate(&gate);
+  const int code = run_case_on_hardware(opt, stop_requested(), std::cerr);
+  return hold_for_runs(opt, live, gate, code, stop_requested(), std::cerr);
 }
 
 }  // namespace
