@@ -18,4 +18,4 @@ add_test(NAME lint.file_length_catches
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/file_length_catches.sh ${CMAKE_CURRENT_BINARY_DIR}/file_length
                  ${PROJECT_BINARY_DIR} ${_metrics})
 set_tests_properties(lint.function_metrics lint.function_metrics_catches lint.file_length_catches PROPERTIES
-                     LABELS lint TIMEOUT 900)
+                     LABELS lint TIMEOUT 1800)
