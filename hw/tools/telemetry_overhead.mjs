@@ -6,8 +6,8 @@
 // falls on both; a third run per round, "idle", has telemetry on with no client (the loop's own
 // cost: the push and the drain thread, no payloads). Prints, per round and pooled, p99
 // execution and p99 wake-up latency and the ratios to off; writes OUT/telemetry_overhead.csv. Case 2 held by the PID baseline on the
-// virtual card, the supervisor's tracking-error and overrun limits relaxed as in measure_jitter
-// (a stall of the machine must not end the run being measured).
+// virtual card, the supervisor's tracking-error, overrun and encoder-jump limits relaxed (as
+// measure_jitter does the first two: a stall of the machine must not end the run being measured).
 // Usage: node hw/tools/telemetry_overhead.mjs ARMBENCH_RT [ROUNDS=5] [SECONDS=20] [OUT_DIR]
 // Needs web/node_modules (scripts/setup) for the Foxglove client.
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
@@ -30,10 +30,11 @@ const require = createRequire(join(src, "web", "package.json"));
 const { FoxgloveClient } = require("@foxglove/ws-protocol");
 const WebSocket = require("ws");
 
-// The shipped rt.yaml with the two limits relaxed; Case 2 with the PID baseline; the card at its start pose.
+// The shipped rt.yaml with the three limits relaxed; Case 2 with the PID baseline; the card at its start pose.
 const rtYaml = readFileSync(join(src, "hw/config/rt.yaml"), "utf8")
   .replace(/max_tracking_error: [0-9.]+/g, "max_tracking_error: 100000")
   .replace(/max_consecutive_overruns: [0-9]+/g, "max_consecutive_overruns: 1000000")
+  .replace(/max_speed: [0-9.]+/g, "max_speed: 1000000")
   .replace(/actuators: \.\.\/\.\.\/models\//g, `actuators: ${src}/models/`);
 writeFileSync(join(out, "rt_measure.yaml"), rtYaml);
 const caseYaml = readFileSync(join(src, "experiments/case2.yaml"), "utf8")

@@ -28,7 +28,7 @@
 
 namespace armbench::telemetry {
 
-inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+inline constexpr std::size_t kMaxMessageBytes = std::size_t{64} * 1024;
 
 /// What serverInfo tells a client about the server.
 struct ServerIdentity {
@@ -41,7 +41,7 @@ class FoxgloveSession final : public StreamClient, public std::enable_shared_fro
  public:
   FoxgloveSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerIdentity identity);
   /// Completes the handshake for `request` and starts reading.
-  void start(boost::beast::http::request<boost::beast::http::string_body> request);
+  void start(const boost::beast::http::request<boost::beast::http::string_body>& request);
   void deliver(Channel channel, std::uint64_t timestamp_ns, const std::shared_ptr<const std::string>& payload) override;
 
  private:

@@ -28,12 +28,14 @@ const card = join(scratch, "card.yaml");
 writeFileSync(card, `urdf: ${sourceDir}/models/rvm1_slide.urdf\nactuators: ${sourceDir}/models/rvm1_slide.actuators.yaml\n` +
   "initial_position: [-430.0, 60.83, 57.84, -1.55, -56.28, 0.0]\n");
 const env = { ...process.env, ARMBENCH_VPCI8136_CONFIG: card };
-// The shipped rt.yaml with the tracking-error and overrun limits relaxed (as hw/tools/measure_jitter):
+// The shipped rt.yaml with the tracking-error, overrun and encoder-jump limits relaxed (as
+// hw/tools/measure_jitter does the first two):
 // a stall of the loaded test machine must not trip the run whose stream is under test.
 const rtYaml = join(scratch, "rt.yaml");
 writeFileSync(rtYaml, readFileSync(join(sourceDir, "hw/config/rt.yaml"), "utf8")
   .replace(/max_tracking_error: [0-9.]+/g, "max_tracking_error: 100000")
   .replace(/max_consecutive_overruns: [0-9]+/g, "max_consecutive_overruns: 1000000")
+  .replace(/max_speed: [0-9.]+/g, "max_speed: 1000000")
   .replace(/actuators: \.\.\/\.\.\/models\//g, `actuators: ${sourceDir}/models/`));
 const base = ["--config", rtYaml, join(sourceDir, "experiments/case2.yaml"), "--controller", "pid", "--fresh"];
 
