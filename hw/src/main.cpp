@@ -16,6 +16,7 @@
 #include "experiment/output_policy.hpp"
 #include "hw_config.hpp"
 #include "pci8136_backend.hpp"
+#include "rt_overrides.hpp"
 #include "rt_run.hpp"
 #include "next_run.hpp"
 #include "rt_telemetry.hpp"
@@ -42,6 +43,7 @@ struct CliOptions {
   bool self_test = false, zero_outputs = false, fresh = false, quiet = false, force = false, telemetry = false,
        hold = false;
   TelemetryOptions live;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE (rt_overrides.hpp)
   std::vector<std::string> argv;  ///< as given, for manifest.json
 };
 
@@ -73,6 +75,11 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_flag("--telemetry-hold", o.hold,
                "after the run keep serving, outputs at 0 V: a client's POST /api/run starts the next (until a stop signal)");
   app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
+  app.add_option("--set", o.sets,
+                 "KEY=VALUE, repeatable: rt.<key> overrides the hardware configuration (rt.start_tolerance, "
+                 "rt.axes[2].max_tracking_error), any other key the case (seed, controllers.pid.pid.kp, "
+                 "parameters.sofc.gamma); validated like the files, listed in manifest.json")
+      ->allow_extra_args(false);
 }
 
 // The --telemetry options' usage error, or "": a case run to stream, the bind/token rule.
@@ -93,7 +100,11 @@ std::string usage_error(const CliOptions& o) {
 }
 
 int dispatch(const CliOptions& o, const CLI::App& app) {
-  const HwConfig hw = load_hw_config(o.config_file);
+  const armbench::experiment::Overrides overrides = parse_rt_overrides(o.sets);
+  const HwConfig hw = load_hw_config(o.config_file, overrides);
+  if ((o.self_test || o.zero_outputs) && !case_overrides(overrides).empty())
+    throw std::invalid_argument("--set " + case_overrides(overrides).front().key + ": a case key, and " +
+                                (o.self_test ? "--self-test" : "--zero-outputs") + " runs no case (only rt.* keys)");
   if (o.zero_outputs) return run_zero_outputs(hw, std::cout, std::cerr);
   if (o.self_test) return run_self_test(hw, std::cout, std::cerr);
   RtRunOptions opt;
@@ -105,6 +116,7 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   opt.out = o.out;
   opt.force = o.force;
   opt.argv = o.argv;
+  opt.overrides = overrides;
   if (app.count("--duration") > 0) opt.duration = o.duration;
   if (app.count("--rate") > 0) opt.rate_hz = o.rate;
   opt.quiet = o.quiet;

@@ -38,7 +38,9 @@ experiment::Overrides overrides_of(const json& body) {
 
 // Codes after which the next run may start: completed, bad input, a supervisor trip. Not a card
 // error, a stuck output, a stop signal or a crash.
-bool may_continue(int code) { return code == kExitOk || code == kExitBadInput || (code >= kExitSoftLimit && code <= kExitControllerFault); }
+bool may_continue(int code) {
+  return code == kExitOk || code == kExitBadInput || (code >= kExitSoftLimit && code <= kExitControllerFault);
+}
 
 }  // namespace
 
@@ -91,7 +93,7 @@ int hold_for_runs(const RtRunOptions& first, RtTelemetry& live, NextRunGate& gat
     const std::optional<NextRun> next = gate.wait(stop);
     if (!next) return code;
     RtRunOptions opt = first;
-    opt.overrides = next->overrides;
+    opt.overrides.insert(opt.overrides.end(), next->overrides.begin(), next->overrides.end());  // after --set: wins
     opt.out = next->out;
     opt.force = false;
     try {

@@ -24,6 +24,18 @@ void record_cycle(experiment::CycleRecord& record, std::size_t n, std::size_t k,
   record.network.push_back(network);
 }
 
+// A cycle that ended after the next deadline: the deadlines it ran past are skipped rather than
+// caught up, and each counts as missed for the watchdog. After a stall (this VM stalls for up to
+// ~100 ms) catching up ran the missed cycles back to back: reads microseconds apart that fed the
+// controller and the encoder-jump check a burst of samples (the virtual card's plant moves in
+// whole 0.5 ms physics steps: one such pair of reads showed 6 counts of J1 in 14 us, a false
+// encoder-jump trip). Moves `deadline` to the first one still ahead; returns how many were missed.
+int skip_missed_deadlines(long long end, long long& deadline, long long period_ns) noexcept {
+  const long long missed = (end - deadline) / period_ns + 1;
+  deadline += missed * period_ns;
+  return static_cast<int>(missed);
+}
+
 // The first reading seeds the encoder-jump check; the first deadline is one period away.
 // The encoder-jump bound uses the longest time two samples can be apart: from the START of the
 // previous read to the END of this one (a preemption inside a read must not look like a jump).
@@ -88,7 +100,7 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     const long long end = monotonic_ns();
     deadline += period_ns;
     const bool overrun = timing.record(wake, end, deadline);
-    consecutive_overruns = overrun ? consecutive_overruns + 1 : 0;
+    consecutive_overruns = overrun ? consecutive_overruns + skip_missed_deadlines(end, deadline, period_ns) : 0;
     feed.prev_execution_ns = end - wake;
     feed.prev_overrun = overrun;
     record_cycle(record, n, k, period_s, ref, in, command, fuzzy, network);

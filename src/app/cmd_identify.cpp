@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "app/command_registry.hpp"
+#include "app/set_option.hpp"
 
+#include "experiment/cli_support.hpp"
 #include "identify/identification.hpp"
 #include "identify/report.hpp"
 
@@ -15,9 +17,10 @@ using namespace armbench;
 
 struct IdentifyArgs {
   std::string spec, out;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
   int threads = 0;
   int throughput = 0;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 std::function<int()> setup_identify(CLI::App& root) {
@@ -26,16 +29,24 @@ std::function<int()> setup_identify(CLI::App& root) {
       "identify", "Fit the plant's uncertain parameters to recorded runs or published metrics (identify spec YAML)");
   cmd->footer(armbench::app::kExitCodeFooter);
   cmd->add_option("spec", args->spec, "identification spec, e.g. experiments/identify/j3_inertia.yaml")->required();
-  cmd->add_option("--out", args->out, "output directory (replaced only when the identification succeeds)");
+  cmd->add_option("--out", args->out,
+                  "new output directory, published when the identification succeeds (an existing one only with "
+                  "--force, and only a previous identification)");
+  cmd->add_flag("--force", args->force, "replace --out when it holds a previous armbench identification");
   cmd->add_option("--threads", args->threads, "evaluation threads (default: the spec's, else every core)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--throughput", args->throughput,
                   "measure evaluations per second of N design points on 1 and on 2 threads; fits nothing")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  armbench::app::add_set_option(cmd, args->sets)
+      ->description("KEY=VALUE, repeatable: override a key of every experiment's case (seed, controllers.pid.pid.kp, "
+                    "plant.friction) or of the starting model (plant.actuators.J3.motor.kt); validated like the files");
   return [args]() -> int {
+    const experiment::Overrides overrides = experiment::parse_overrides(args->sets);
     if (args->throughput > 0) {
-      const auto t = identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput));
+      const auto t =
+          identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput), overrides);
       std::cout << "evaluations: " << t.evaluations << "\n1 thread: " << identify::fmt(t.per_second_1)
                 << " eval/s\n2 threads: " << identify::fmt(t.per_second_2)
                 << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1)
@@ -43,12 +54,14 @@ std::function<int()> setup_identify(CLI::App& root) {
                 << identify::fmt(t.cpu_per_evaluation_2) << " s on 2 threads\n";
       return 0;
     }
-    if (args->out.empty()) throw std::invalid_argument("--out is required (unless --throughput)");
+    if (args->out.empty()) throw experiment::UsageError("identify: --out is required (unless --throughput)");
     identify::IdentifyOptions o;
     o.spec = args->spec;
     o.out = args->out;
     o.threads = args->threads;
+    o.overrides = overrides;
     o.quiet = args->quiet;
+    o.force = args->force;
     const identify::IdentifySummary s = identify::run_identification(o);
     if (!args->quiet)
       std::cerr << "[identify] wrote " << args->out << ": objective " << identify::fmt(s.objective_before) << " -> "

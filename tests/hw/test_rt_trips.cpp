@@ -90,7 +90,8 @@ TEST(RtTrips, StuckOutputTripsAndIsReportedAsNotAtZero) {
   // the 0 V written then does not reach the output, and the read-back says so (exit 18, not 13).
   const fs::path out = scratch("stuck_out") / "out";
   const RtRun r =
-      run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n", case2_args(out, 3.0));
+      run_rt("stuck", "faults: [{kind: stuck_output, t: 0.3, channel: 5, volts: 8.0}]\n", case2_args(out, 3.0),
+             kShippedConfig);  // the shipped tracking trip is what stops the runaway
   EXPECT_EQ(r.code, kExitOutputNotZero) << r.output;
   EXPECT_NE(r.output.find("tracking error too large (axis J6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("D/A channel 5 (J6) reads 7.998 V after 0 V was written"), std::string::npos) << r.output;
@@ -103,7 +104,8 @@ TEST(RtTrips, StuckOutputTripsAndIsReportedAsNotAtZero) {
 TEST(RtTrips, OverrunWatchdog) {
   // Every cycle's digital-input read takes 12 ms from t = 0.4 s: each cycle misses its deadline.
   const fs::path out = scratch("overrun_out") / "out";
-  const RtRun r = run_rt("overrun", "faults: [{kind: delay, t: 0.4, seconds: 0.012}]\n", case2_args(out, 2.0));
+  const RtRun r = run_rt("overrun", "faults: [{kind: delay, t: 0.4, seconds: 0.012}]\n", case2_args(out, 2.0),
+                         kShippedConfig);  // the shipped watchdog: 5 in a row
   EXPECT_EQ(r.code, kExitOverrun) << r.output;
   expect_safe_stop(r, "fault:delay", false);
   const std::string run = slurp(out / "run.txt");
@@ -113,12 +115,10 @@ TEST(RtTrips, OverrunWatchdog) {
 TEST(RtTrips, SoftLimit) {
   // A config whose J1 soft limit sits 5 mm past the start: Case 2 drives J1 from -430 to +200 mm.
   const fs::path dir = scratch("soft_cfg");
-  std::string cfg = slurp(ARMBENCH_SOURCE_DIR "/hw/config/rt.yaml");
+  std::string cfg = stall_tolerant_config_text();
   const std::string from = "soft_lower: -495, soft_upper: 495";
   ASSERT_NE(cfg.find(from), std::string::npos);
   cfg.replace(cfg.find(from), from.size(), "soft_lower: -495, soft_upper: -425");
-  const std::string models = "actuators: ../../models/";
-  cfg.replace(cfg.find(models), models.size(), "actuators: " ARMBENCH_SOURCE_DIR "/models/");
   std::ofstream(dir / "rt.yaml") << cfg;
   const RtRun r = run_rt("soft", "", case2_args(scratch("soft_out") / "out", 2.5), (dir / "rt.yaml").string());
   EXPECT_EQ(r.code, kExitSoftLimit) << r.output;
@@ -200,7 +200,7 @@ TEST(RtBadInput, BadFilesAndArguments) {
   r = run_rt("nostate", "",
              "'" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller sofc --out '" + (dir / "o").string() + "'");
   EXPECT_EQ(r.code, kExitBadInput) << r.output;
-  EXPECT_NE(r.output.find("learned_sofc.txt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("learned_sofc"), std::string::npos) << r.output;
   EXPECT_EQ(count_writes(r.log), 0u);
 }
 
@@ -232,6 +232,39 @@ TEST(RtBadInput, OutFollowsTheOutPolicy) {
   EXPECT_NE(r.output.find("pass --force"), std::string::npos) << r.output;
   r = run_rt("out_force", "", case2_args(dir / "rt", 0.2) + " --force");
   EXPECT_EQ(r.code, kExitOk) << r.output;
+}
+
+// --set (hw/src/rt_overrides.hpp): rt.* edits the hardware configuration as the file would, every
+// other key the case; both are listed in manifest.json; a bad one is refused before the card is
+// touched, naming the override.
+TEST(RtOverrides, SetEditsTheHardwareConfigAndTheCase) {
+  const fs::path dir = scratch("set_rt");
+  // The soft-limit trip of RtTrips.SoftLimit, from the shipped config and one override.
+  RtRun r = run_rt("set_soft", "", case2_args(dir / "soft", 2.5) + " --set 'rt.axes[0].soft_upper=-425'");
+  EXPECT_EQ(r.code, kExitSoftLimit) << r.output;
+  EXPECT_NE(r.output.find("soft joint limit (axis J1"), std::string::npos) << r.output;
+  r = run_rt("set_ok", "", case2_args(dir / "ok", 0.2) + " --set rt.start_tolerance=2 --set seed=5");
+  ASSERT_EQ(r.code, kExitOk) << r.output;
+  const std::string manifest = slurp((dir / "ok" / "manifest.json").string());
+  EXPECT_NE(manifest.find("\"overrides\": [\n    \"rt.start_tolerance=2\",\n    \"seed=5\"\n  ]"), std::string::npos)
+      << manifest;
+  EXPECT_NE(manifest.find("\"seed\": 5"), std::string::npos) << manifest;
+  const std::pair<const char*, const char*> bad[] = {
+      {"'rt.axes[1].max_speed=-1'", "--set: field 'rt.axes[1].max_speed' = '-1': must be positive"},
+      {"rt.start_tolernce=2", "--set: field 'rt.start_tolernce' = '2': unknown key"},
+      {"plant.friction=false", "a parameter of the simulated plant"},
+      {"controllers.pid.pid.kp=nan", "--set: field 'controllers.pid.pid.kp' = 'nan'"},
+      {"seed", "expected KEY=VALUE"}};
+  for (const auto& [set, message] : bad) {
+    r = run_rt("set_bad", "", case2_args(dir / "bad", 0.2) + " --set " + set);
+    EXPECT_EQ(r.code, kExitBadInput) << set << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << set << ": " << r.output;
+    EXPECT_EQ(count_writes(r.log), 0u) << set;
+    EXPECT_FALSE(fs::exists(dir / "bad")) << set;
+  }
+  r = run_rt("set_selftest", "", "--self-test --set seed=5");
+  EXPECT_EQ(r.code, kExitBadInput) << r.output;
+  EXPECT_NE(r.output.find("runs no case"), std::string::npos) << r.output;
 }
 
 TEST(RtSelfTest, ReadsEveryEncoderAndWritesZeroEverywhere) {
