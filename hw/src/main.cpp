@@ -125,7 +125,7 @@ int dispatch(const CliOptions& o, const CLI::App& app) {
   std::cout << "armbench-rt: telemetry listening on http://" << o.live.bind << ":" << live.port() << "/" << std::endl;
   opt.telemetry = &live;
   if (!o.hold) return run_case_on_hardware(opt, stop_requested(), std::cerr);
-  NextRunGate gate(opt.case_file, opt.out);
+  NextRunGate gate(opt.case_file, opt.out, case_overrides(opt.overrides));
   live.set_gate(&gate);
   const int code = run_case_on_hardware(opt, stop_requested(), std::cerr);
   return hold_for_runs(opt, live, gate, code, stop_requested(), std::cerr);

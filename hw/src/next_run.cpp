@@ -49,7 +49,9 @@ json NextRunGate::offer(const json& body) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (busy_ || pending_) throw RunRefused(409, "", kRunInProgress);
   try {
-    (void)experiment::load_case(case_file_, overrides);
+    experiment::Overrides all = base_;
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    (void)experiment::load_case(case_file_, all);
   } catch (const ConfigError& e) {
     const std::string field = e.field().starts_with("parameters.") ? e.field().substr(11) : e.field();
     throw RunRefused(400, field, e.what());

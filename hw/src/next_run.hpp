@@ -55,9 +55,10 @@ struct NextRun {
 
 class NextRunGate {
  public:
-  /// `case_file`, `out`: the first run's; the next runs go to <out>-2, <out>-3, ...
-  NextRunGate(std::filesystem::path case_file, std::filesystem::path out)
-      : case_file_(std::move(case_file)), out_(std::move(out)) {}
+  /// `case_file`, `out`, `base`: the first run's (base: its --set of the case, applied first, as
+  /// the run will); the next runs go to <out>-2, <out>-3, ...
+  NextRunGate(std::filesystem::path case_file, std::filesystem::path out, experiment::Overrides base = {})
+      : case_file_(std::move(case_file)), out_(std::move(out)), base_(std::move(base)) {}
 
   /// Server thread. Returns {"out": dir} or throws RunRefused.
   nlohmann::json offer(const nlohmann::json& body);
@@ -69,6 +70,7 @@ class NextRunGate {
 
  private:
   std::filesystem::path case_file_, out_;
+  experiment::Overrides base_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<NextRun> pending_;

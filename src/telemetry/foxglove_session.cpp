@@ -31,7 +31,7 @@ bool is_u32(const json& v) { return v.is_number_unsigned() && v.get<std::uint64_
 FoxgloveSession::FoxgloveSession(net::ip::tcp::socket&& socket, StreamHub& hub, ServerIdentity identity)
     : ws_(std::move(socket)), hub_(hub), identity_(std::move(identity)) {}
 
-void FoxgloveSession::start(beast::http::request<beast::http::string_body> request) {
+void FoxgloveSession::start(const beast::http::request<beast::http::string_body>& request) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.set_option(websocket::stream_base::decorator([name = identity_.name](websocket::response_type& res) {
     res.set(beast::http::field::sec_websocket_protocol, std::string(kSubprotocol));
