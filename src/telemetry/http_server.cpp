@@ -92,17 +92,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     Request req = parser_->release();
     if (!authorized(req, context_->token))
       return send(plain_error(req.version(), http::status::unauthorized, "a token is required (Bearer or ?token=)"));
-    if (beast::websocket::is_upgrade(req)) return upgrade(std::move(req));
+    if (beast::websocket::is_upgrade(req)) return upgrade(req);
     send(context_->handler(req));
   }
 
-  void upgrade(Request req) {
+  void upgrade(const Request& req) {  // async_accept reads req at once (Beast keeps no reference)
     if (!offers_subprotocol(req))
       return send(plain_error(req.version(), http::status::bad_request,
                               "WebSocket clients must offer the subprotocol foxglove.websocket.v1"));
     stream_.expires_never();
-    std::make_shared<FoxgloveSession>(stream_.release_socket(), context_->hub, context_->identity)
-        ->start(std::move(req));
+    std::make_shared<FoxgloveSession>(stream_.release_socket(), context_->hub, context_->identity)->start(req);
   }
 
   void send(Response res) {
