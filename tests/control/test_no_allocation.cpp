@@ -19,12 +19,9 @@ using namespace armbench::control::test_support;
 
 TEST(NoAllocation, CountingAllocatorSeesAllocations) {
   // The counter works (otherwise the test below could not fail).
-  g_allocations = 0;
-  g_counting = true;
-  auto* v = new std::array<double, 100>();
-  g_counting = false;
+  std::array<double, 100>* v = nullptr;
+  EXPECT_EQ(allocations_during([&] { v = new std::array<double, 100>(); }), 1);
   delete v;
-  EXPECT_EQ(g_allocations.load(), 1);
 }
 
 TEST(NoAllocation, UpdateAllocatesNothingForEveryKind) {
@@ -33,21 +30,20 @@ TEST(NoAllocation, UpdateAllocatesNothingForEveryKind) {
     cfg.sofc.reward_delay = kind == ControllerKind::Sofc ? 3 : 0;
     auto c = make_controller(cfg);
     std::array<double, 6> r{}, y{}, u{}, fz{}, nw{};
-    g_allocations = 0;
-    g_counting = true;
-    for (int cycle = 0; cycle < 2; ++cycle) {
-      c->reset();
-      for (std::int64_t k = 0; k < 1500; ++k) {
-        stream_sample(k, r, y);
-        if (k == 700) y[2] = std::numeric_limits<double>::quiet_NaN();
-        if (k == 900) r[1] += 100.0;
-        c->update(k, r, y, u);
-        c->last_command_parts(fz, nw);
-        (void)c->fault();
-        c->clear_fault();
+    const long allocations = allocations_during([&] {
+      for (int cycle = 0; cycle < 2; ++cycle) {
+        c->reset();
+        for (std::int64_t k = 0; k < 1500; ++k) {
+          stream_sample(k, r, y);
+          if (k == 700) y[2] = std::numeric_limits<double>::quiet_NaN();
+          if (k == 900) r[1] += 100.0;
+          c->update(k, r, y, u);
+          c->last_command_parts(fz, nw);
+          (void)c->fault();
+          c->clear_fault();
+        }
       }
-    }
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << to_string(kind);
+    });
+    EXPECT_EQ(allocations, 0) << to_string(kind);
   }
 }

@@ -2,14 +2,23 @@
 // Counting replacements of the global operator new / delete, for a test executable that checks
 // that some code allocates nothing (the controller core's update(), armbench-rt's real-time
 // feed). Include it in exactly one translation unit of that executable: it defines the
-// replaceable allocation functions. Set g_counting around the code under test and read
-// g_allocations.
+// replaceable allocation functions. allocations_during(f) counts what f() allocates.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 inline std::atomic<bool> g_counting{false};
 inline std::atomic<long> g_allocations{0};
+
+// The number of allocations made while f() runs (on any thread).
+template <class F>
+long allocations_during(F&& f) {
+  g_allocations = 0;
+  g_counting = true;
+  f();
+  g_counting = false;
+  return g_allocations.load();
+}
 
 // The replacement allocation functions pair malloc with free by design; GCC's
 // -Wmismatched-new-delete cannot see that and warns inside them.

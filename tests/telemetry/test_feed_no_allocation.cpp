@@ -12,12 +12,9 @@ namespace armbench::hw {
 namespace {
 
 TEST(FeedNoAllocation, CountingAllocatorSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
-  auto* v = new std::array<double, 100>();
-  g_counting = false;
+  std::array<double, 100>* v = nullptr;
+  EXPECT_EQ(allocations_during([&] { v = new std::array<double, 100>(); }), 1);
   delete v;
-  EXPECT_EQ(g_allocations.load(), 1);
 }
 
 TEST(FeedNoAllocation, PushIntoEmptyFillingAndFullRingAndPopAllocateNothing) {
@@ -28,12 +25,12 @@ TEST(FeedNoAllocation, PushIntoEmptyFillingAndFullRingAndPopAllocateNothing) {
   const telemetry::Joints ref{1, 2, 3, 4, 5, 6}, u{0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
   const std::array<double, 6> measured{1, 1, 1, 1, 1, 1};
   telemetry::LiveSample out;
-  g_allocations = 0;
-  g_counting = true;
-  for (std::size_t k = 0; k < 40; ++k) feed.push(k, 0.005 * k, ref, measured, u, u, u);  // 24 dropped
-  const bool popped = ring.try_pop(out);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  bool popped = false;
+  EXPECT_EQ(allocations_during([&] {
+              for (std::size_t k = 0; k < 40; ++k) feed.push(k, 0.005 * k, ref, measured, u, u, u);  // 24 dropped
+              popped = ring.try_pop(out);
+            }),
+            0);
   EXPECT_EQ(ring.dropped(), 24u);
   ASSERT_TRUE(popped);
   EXPECT_EQ(out.k, 0u);
@@ -45,11 +42,7 @@ TEST(FeedNoAllocation, PushIntoEmptyFillingAndFullRingAndPopAllocateNothing) {
 TEST(FeedNoAllocation, WithoutARingPushDoesNothing) {
   LiveFeed feed;
   const telemetry::Joints j{};
-  g_allocations = 0;
-  g_counting = true;
-  feed.push(0, 0.0, j, std::array<double, 6>{}, j, j, j);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations_during([&] { feed.push(0, 0.0, j, std::array<double, 6>{}, j, j, j); }), 0);
 }
 
 }  // namespace
