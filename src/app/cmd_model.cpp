@@ -18,10 +18,10 @@ namespace armbench::app {
 namespace {
 
 std::string default_urdf() {
-  const std::string local = "models/rvm1_slide.urdf";
+  std::string local = "models/rvm1_slide.urdf";
   if (std::filesystem::exists(local)) return local;
 #ifdef ARMBENCH_MODELS_INSTALL_DIR
-  const std::string installed = std::string(ARMBENCH_MODELS_INSTALL_DIR) + "/rvm1_slide.urdf";
+  std::string installed = std::string(ARMBENCH_MODELS_INSTALL_DIR) + "/rvm1_slide.urdf";
   if (std::filesystem::exists(installed)) return installed;
 #endif
   throw std::runtime_error("no URDF given, none at ./" + local

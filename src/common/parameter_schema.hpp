@@ -82,10 +82,10 @@ std::vector<double> expand(const std::vector<double>& v, std::size_t n);
 
 /// Binds a spec to the field cfg.*m1.*m2... (a double, integer, bool, enum or std::vector<double>).
 template <class Config, auto... Members>
-Parameter<Config> field(Spec spec, std::function<std::vector<std::size_t>(const Config&)> sizes = {}) {
+Parameter<Config> field(const Spec& spec, std::function<std::vector<std::size_t>(const Config&)> sizes = {}) {
   using T = std::remove_cvref_t<decltype(detail::member<Members...>(std::declval<Config&>()))>;
   Parameter<Config> p;
-  p.spec = std::move(spec);
+  p.spec = spec;
   if constexpr (std::is_same_v<T, std::vector<double>>) {
     p.shape = Shape::List;
     p.get = [](const Config& c) { return detail::member<Members...>(c); };
@@ -103,15 +103,16 @@ Parameter<Config> field(Spec spec, std::function<std::vector<std::size_t>(const 
 
 /// Binds a spec to the field entry.*m1.*m2... of every entry of Config = std::array<Entry, N>.
 template <class Config, auto... Members>
-Parameter<Config> per_joint_field(Spec spec, std::function<bool(std::size_t)> applies = {}) {
+Parameter<Config> per_joint_field(const Spec& spec, const std::function<bool(std::size_t)>& applies = {}) {
   using T = std::remove_cvref_t<decltype(detail::member<Members...>(std::declval<Config&>()[0]))>;
   Parameter<Config> p;
-  p.spec = std::move(spec);
+  p.spec = spec;
   p.type = detail::type_of<T>();
   p.shape = Shape::PerJoint;
-  if (applies) p.applies = std::move(applies);
+  if (applies) p.applies = applies;
   p.get = [](const Config& c) {
     std::vector<double> out;
+    out.reserve(c.size());
     for (const auto& entry : c) out.push_back(detail::to_double(detail::member<Members...>(entry)));
     return out;
   };

@@ -96,8 +96,8 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& name) {
   return YamlNode(root, name, "");
 }
 
-YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlNode::YamlNode(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {}
 
 int YamlNode::line() const {
   if (!node_.IsDefined()) return 0;

@@ -31,7 +31,7 @@ class YamlNode {
   /// Parses text (tests, embedded defaults); `name` stands in for the file name in errors.
   static YamlNode parse(const std::string& text, const std::string& name);
 
-  YamlNode(YAML::Node node, std::string file, std::string path);
+  YamlNode(const YAML::Node& node, std::string file, std::string path);
 
   bool has(std::string_view key) const;
   bool is_map() const { return node_.IsMap(); }

@@ -19,15 +19,24 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
+namespace {
+
+// `name`, the next name of the list `s`, is refused when empty or already among `names`.
+void check_list_name(const std::string& s, const std::vector<std::string>& names, const std::string& name) {
+  if (name.empty()) throw UsageError("--controllers '" + s + "': an empty controller name");
+  if (std::find(names.begin(), names.end(), name) != names.end())
+    throw UsageError("--controllers '" + s + "': '" + name + "' is named twice");
+}
+
+}  // namespace
+
 std::vector<std::string> parse_controller_list(const std::string& s) {
   std::vector<std::string> names;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = s.find(',', begin);
     const std::string name = s.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    if (name.empty()) throw UsageError("--controllers '" + s + "': an empty controller name");
-    for (const std::string& n : names)
-      if (n == name) throw UsageError("--controllers '" + s + "': '" + name + "' is named twice");
+    check_list_name(s, names, name);
     names.push_back(name);
     if (comma == std::string::npos) return names;
     begin = comma + 1;

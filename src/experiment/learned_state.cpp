@@ -49,7 +49,7 @@ std::optional<std::filesystem::path> initial_state_dir(const CaseConfig& cfg, co
 
 std::filesystem::path initial_state_file(const CaseConfig& cfg, const std::filesystem::path& dir,
                                          const std::string& controller) {
-  const std::filesystem::path file = learned_state_file(dir, controller);
+  std::filesystem::path file = learned_state_file(dir, controller);
   // Only a missing file is reported here; one that is not a regular file is refused by the loader.
   if (!std::filesystem::exists(file))
     throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),

@@ -136,7 +136,7 @@ YAML::Node list_element(YAML::Node list, std::size_t element, const std::string&
 
 // The mapping that holds the last key of `p`, created on the way where missing (or null); a list
 // on the way must be in the file.
-YAML::Node parent_mapping(YAML::Node root, const Place& p, const Override& o) {
+YAML::Node parent_mapping(const YAML::Node& root, const Place& p, const Override& o) {
   YAML::Node cur;
   cur.reset(root);
   std::string where;
@@ -157,7 +157,7 @@ YAML::Node parent_mapping(YAML::Node root, const Place& p, const Override& o) {
   return cur;
 }
 
-void set_place(YAML::Node root, const Place& p, const Override& o) {
+void set_place(const YAML::Node& root, const Place& p, const Override& o) {
   if (!root.IsMap()) throw override_error(o, "the document is not a mapping");
   const YAML::Node value = parse_value(o);
   YAML::Node parent = parent_mapping(root, p, o);
@@ -245,7 +245,7 @@ OverrideParameter override_parameter(const std::string& key) {
   return {};
 }
 
-void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocument document,
+void apply_overrides(const YAML::Node& tree, const Overrides& overrides, OverrideDocument document,
                      const YAML::Node& case_tree) {
   for (const Override& o : overrides)
     if (document_of(o) == document) set_place(tree, place_of(o, case_tree), o);
@@ -261,7 +261,7 @@ ConfigError attribute_to_override(const ConfigError& e, const Overrides& overrid
   std::string all;
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {  // the last one set wins
     if (document_of(*it) != document) continue;
-    all = override_text(*it) + (all.empty() ? "" : ", ") + all;
+    all.insert(0, all.empty() ? override_text(*it) : override_text(*it) + ", ");
     const std::string place = place_of(*it, case_tree).path();
     if (same_or_inside(e.field(), place) || same_or_inside(place, e.field()))
       return ConfigError("--set", 0, it->key, it->value, e.problem() + hint(*it, e));

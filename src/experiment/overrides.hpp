@@ -75,15 +75,14 @@ struct OverrideParameter {
 };
 OverrideParameter override_parameter(const std::string& key);
 
-/// Sets the overrides of `document` in `tree` (the root of that document; YAML::Node shares, so
-/// the caller's tree changes), in order. `case_tree` is the case document, consulted for the
+/// Sets the overrides of `document` in `tree` (the root of that document; YAML::Node is a handle
+/// that shares its node, so the edit made through a copy of it reaches the caller's tree), in order. `case_tree` is the case document, consulted for the
 /// controller names (equal to `tree` for the case document). ConfigError naming the override when
 /// a place cannot hold the value (a scalar on the way, no list at KEY[i], a controller not in the
 /// case, a VALUE that is not YAML).
-void apply_overrides(YAML::Node tree, const Overrides& overrides, OverrideDocument document,
+void apply_overrides(const YAML::Node& tree, const Overrides& overrides, OverrideDocument document,
                      const YAML::Node& case_tree);
-/// The overrides of the case document itself. A const reference all the same: the copy made for
-/// `tree` shares the node, so the edit reaches the caller's tree.
+/// The overrides of the case document itself.
 inline void apply_overrides(const YAML::Node& case_tree, const Overrides& overrides) {
   apply_overrides(case_tree, overrides, OverrideDocument::Case, case_tree);
 }

@@ -134,6 +134,16 @@ ClaimResult claim_header(std::string id, const std::string& case_name, const std
   return c;
 }
 
+/// "case.channel.what": the id of a claim on one channel.
+std::string claim_id(const std::string& case_name, const std::string& channel, const std::string& what) {
+  return case_name + "." + channel + "." + what;
+}
+
+/// "SFRBFNC <what> < SOFC <what> (case channel)": the statement of a claim on one channel.
+std::string channel_statement(const std::string& what, const std::string& case_name, const std::string& channel) {
+  return "SFRBFNC " + what + " < SOFC " + what + " (" + case_name + " " + channel + ")";
+}
+
 /// Fills the verdict "SFRBFNC's number < SOFC's" and the numbers behind it.
 void compare_numbers(ClaimResult& c, double sofc, double sfrbfnc, int sofc_cycle, int sfrbfnc_cycle) {
   c.evaluated = true;
@@ -154,9 +164,9 @@ void error_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult>& ou
     const MetricsRow* f = run ? reported_metric(*run, "sfrbfnc", channel) : nullptr;
     for (int which = 0; which < 2; ++which) {
       const std::string metric = which == 0 ? "max" : "rms";
-      ClaimResult c = claim_header(
-          case_name + "." + channel + "." + metric, case_name, channel, which == 0 ? "max_abs_error" : "rms_error",
-          "SFRBFNC " + metric + " error < SOFC " + metric + " error (" + case_name + " " + channel + ")");
+      ClaimResult c = claim_header(claim_id(case_name, channel, metric), case_name, channel,
+                                   which == 0 ? "max_abs_error" : "rms_error",
+                                   channel_statement(metric + " error", case_name, channel));
       if (s && f) {
         const double vs = which == 0 ? s->max_abs_error : s->rms_error;
         const double vf = which == 0 ? f->max_abs_error : f->rms_error;
@@ -199,8 +209,8 @@ void control_tv_claims(const std::vector<CaseRun>& runs, std::vector<ClaimResult
   const std::vector<std::pair<std::string, std::string>> tv_channels = {
       {"case1", "J3"}, {"case2", "J1"}, {"case2", "J2"}, {"case3", "J4"}, {"case3", "J5"}};
   for (const auto& [case_name, channel] : tv_channels) {
-    ClaimResult c = claim_header(case_name + "." + channel + ".control_tv", case_name, channel, "control_tv",
-                                 "SFRBFNC control_tv < SOFC control_tv (" + case_name + " " + channel + ")");
+    ClaimResult c = claim_header(claim_id(case_name, channel, "control_tv"), case_name, channel, "control_tv",
+                                 channel_statement("control_tv", case_name, channel));
     c.unit = "V";
     const CaseRun* run = find_run(runs, case_name);
     const MetricsRow* s = run ? reported_metric(*run, "sofc", channel) : nullptr;

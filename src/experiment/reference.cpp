@@ -46,6 +46,13 @@ kinematics::JointVector ik_or_throw(const CaseConfig& cfg, const std::array<doub
   return std::get<kinematics::JointVector>(r);
 }
 
+// "trajectory leaves the joint limits: J<j> = q u at t = t s (limits lo .. hi u)", in controller units.
+std::string limits_message(std::size_t j, double q, double t, double lo, double hi) {
+  const std::string u(units::controller_unit_name(kJointKinds[j]));
+  return "trajectory leaves the joint limits: " + std::string(kJointLabels[j]) + " = " + fmt(q) + " " + u +
+         " at t = " + fmt(t) + " s (limits " + fmt(lo) + " .. " + fmt(hi) + " " + u + ")";
+}
+
 void check_limits(const CaseConfig& cfg, const ReferenceTable& ref, const kinematics::JointLimits& limits,
                   const char* field) {
   for (std::size_t k = 0; k < ref.size(); ++k) {
@@ -53,12 +60,7 @@ void check_limits(const CaseConfig& cfg, const ReferenceTable& ref, const kinema
       const double lo = units::to_controller(kJointKinds[j], limits.lower[static_cast<Eigen::Index>(j)]);
       const double hi = units::to_controller(kJointKinds[j], limits.upper[static_cast<Eigen::Index>(j)]);
       const double q = ref.joints[k][j];
-      if (q < lo - 1e-9 || q > hi + 1e-9) {
-        const std::string u(units::controller_unit_name(kJointKinds[j]));
-        throw trajectory_node(cfg, field)
-            .error("trajectory leaves the joint limits: " + std::string(kJointLabels[j]) + " = " + fmt(q) + " " + u +
-                   " at t = " + fmt(ref.t[k]) + " s (limits " + fmt(lo) + " .. " + fmt(hi) + " " + u + ")");
-      }
+      if (q < lo - 1e-9 || q > hi + 1e-9) throw trajectory_node(cfg, field).error(limits_message(j, q, ref.t[k], lo, hi));
     }
   }
 }

@@ -81,6 +81,7 @@ matvar_t* column(const Csv& csv, std::size_t c) {
 /// A struct whose fields are the named variables (each owned by the struct afterwards).
 Var make_struct(const char* name, const std::vector<std::pair<std::string, matvar_t*>>& fields) {
   std::vector<const char*> names;
+  names.reserve(fields.size());
   for (const auto& f : fields) names.push_back(f.first.c_str());
   std::size_t dims[2] = {1, 1};
   Var s(Mat_VarCreateStruct(name, 2, dims, names.data(), static_cast<unsigned>(names.size())));

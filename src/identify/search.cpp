@@ -191,6 +191,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
   if (t == 1) return worker();
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(t));
   for (int i = 0; i < t; ++i) pool.emplace_back(worker);
   for (std::thread& th : pool) th.join();
 }

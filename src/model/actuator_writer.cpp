@@ -47,7 +47,7 @@ void emit(const Group& g, const std::string& indent, std::string& out) {
       emit(sub, indent + "  ", out);
     }
   }
-  for (const auto& [name, value] : g.leaves) out += indent + name + ": " + value + "\n";
+  for (const auto& [name, value] : g.leaves) out.append(indent).append(name).append(": ").append(value).append("\n");
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ void validate_inertia(const std::string& file, const LinkSpec& link) {
     return;
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+  const Eigen::Vector3d& p = eig.eigenvalues();  // ascending
   const std::string values = num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " (principal " + num(p[0]) + " " +
                              num(p[1]) + " " + num(p[2]) + ")";
   if (p[0] <= 0.0) throw ConfigError(file, 0, field + "/inertia", values, "inertia must be positive definite");

@@ -186,6 +186,7 @@ std::filesystem::path timeseries_path(const std::filesystem::path& case_dir, con
   const int chosen = cycle.value_or(cycles.back());
   if (std::find(cycles.begin(), cycles.end(), chosen) == cycles.end()) {
     std::vector<std::string> list;
+    list.reserve(cycles.size());
     for (int c : cycles) list.push_back(std::to_string(c));
     throw RenderError("run directory " + case_dir.string() + " has no cycle " + std::to_string(chosen) + " of " +
                       controller + " (recorded cycles: " + comma_list(list) + ")");

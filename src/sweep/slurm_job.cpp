@@ -43,7 +43,7 @@ std::string run_command(const std::vector<std::string>& argv) {
 }
 
 std::string job_id(const std::string& parsable) {  // "1234" or "1234;cluster"
-  const std::string id = parsable.substr(0, parsable.find_first_of(";\n"));
+  std::string id = parsable.substr(0, parsable.find_first_of(";\n"));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw std::runtime_error("sbatch printed no job id: " + parsable);
   return id;

@@ -12,7 +12,9 @@
 namespace armbench::control {
 namespace {
 
-static_assert(sizeof(RuleTable) == sizeof(double) * kNumLabels * kNumLabels, "RuleTable must be contiguous");
+/// The values of one rule table, read and written as one contiguous section.
+constexpr std::size_t kTableValues = std::size_t{kNumLabels} * kNumLabels;
+static_assert(sizeof(RuleTable) == sizeof(double) * kTableValues, "RuleTable must be contiguous");
 
 constexpr std::string_view kHeader = "armbench-control-learned-state-v1";
 
@@ -27,7 +29,7 @@ void write_learned_state(std::ostream& out, const LearnedFileLayout& layout, con
   write_section(out, "joints", sizes);
   if (layout.rule_tables)
     for (std::size_t i = 0; i < layout.fuzzy_joints; ++i)
-      write_section(out, table_tag(i), std::span<const double>(&state.rule_tables[i][0][0], kNumLabels * kNumLabels));
+      write_section(out, table_tag(i), std::span<const double>(&state.rule_tables[i][0][0], kTableValues));
   if (layout.network)
     write_network_state(
         out, layout.network->tag, layout.network->sizes, state.network.mu,
@@ -53,7 +55,7 @@ LearnedState read_learned_state(std::istream& in, const LearnedFileLayout& layou
   };
   if (layout.rule_tables)
     for (std::size_t i = 0; i < layout.fuzzy_joints; ++i)
-      read_section(in, table_tag(i), std::span<double>(&s.rule_tables[i][0][0], kNumLabels * kNumLabels), within_limit);
+      read_section(in, table_tag(i), std::span<double>(&s.rule_tables[i][0][0], kTableValues), within_limit);
   if (layout.network)
     s.network.mu =
         read_network_state(in, *layout.network,
