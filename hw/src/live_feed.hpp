@@ -25,7 +25,8 @@ struct LiveFeed {
 
   /// `fuzzy`, `network`: the command's parts (Controller::last_command_parts), n joints each.
   void push(std::size_t k, double t, const telemetry::Joints& ref, std::span<const double> measured,
-            const telemetry::Joints& command, const telemetry::Joints& fuzzy, const telemetry::Joints& network) noexcept {
+            const telemetry::Joints& command, const telemetry::Joints& fuzzy,
+            const telemetry::Joints& network) noexcept {
     if (ring == nullptr) return;
     telemetry::LiveSample s = head;
     s.k = static_cast<std::uint32_t>(k);

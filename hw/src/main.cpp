@@ -15,10 +15,10 @@
 #include "exit_codes.hpp"
 #include "experiment/output_policy.hpp"
 #include "hw_config.hpp"
+#include "next_run.hpp"
 #include "pci8136_backend.hpp"
 #include "rt_overrides.hpp"
 #include "rt_run.hpp"
-#include "next_run.hpp"
 #include "rt_telemetry.hpp"
 #include "self_test.hpp"
 #include "signals.hpp"
@@ -72,8 +72,9 @@ void add_options(CLI::App& app, CliOptions& o) {
       ->capture_default_str();
   app.add_option("--telemetry-bind", o.live.bind, "address of --telemetry (default 127.0.0.1; any other needs --token)")
       ->capture_default_str();
-  app.add_flag("--telemetry-hold", o.hold,
-               "after the run keep serving, outputs at 0 V: a client's POST /api/run starts the next (until a stop signal)");
+  app.add_flag(
+      "--telemetry-hold", o.hold,
+      "after the run keep serving, outputs at 0 V: a client's POST /api/run starts the next (until a stop signal)");
   app.add_option("--token", o.live.token, "secret every telemetry request must carry (Bearer header or ?token=)");
   app.add_option("--set", o.sets,
                  "KEY=VALUE, repeatable: rt.<key> overrides the hardware configuration (rt.start_tolerance, "
@@ -84,7 +85,8 @@ void add_options(CLI::App& app, CliOptions& o) {
 
 // The --telemetry options' usage error, or "": a case run to stream, the bind/token rule.
 std::string telemetry_usage_error(const CliOptions& o) {
-  if (!o.telemetry) return o.hold ? "--telemetry-hold needs --telemetry" : o.live.token.empty() ? "" : "--token needs --telemetry";
+  if (!o.telemetry)
+    return o.hold ? "--telemetry-hold needs --telemetry" : o.live.token.empty() ? "" : "--token needs --telemetry";
   if (o.case_file.empty()) return "--telemetry streams a case run: give a case file";
   return armbench::telemetry::exposure_error(o.live.bind, o.live.token);
 }

@@ -96,8 +96,8 @@ LoopResult run_loop(Pci8136Hardware& hw, control::Controller& controller,
     }
     controller.last_command_parts(std::span<double>(fuzzy.data(), n), std::span<double>(network.data(), n));
     // Inside the measured execution time: what telemetry costs the loop is in timing.csv.
-    feed.push(k, static_cast<double>(k) * period_s, ref, std::span<const double>(in.position.data(), n), command,
-              fuzzy, network);
+    feed.push(k, static_cast<double>(k) * period_s, ref, std::span<const double>(in.position.data(), n), command, fuzzy,
+              network);
     const long long end = monotonic_ns();
     deadline += period_ns;
     const bool overrun = timing.record(wake, end, deadline);

@@ -19,11 +19,11 @@
 #include "experiment/timeseries_csv.hpp"
 #include "model/robot_model.hpp"
 #include "output_check.hpp"
-#include "rt_overrides.hpp"
 #include "pci8136_errors.h"
 #include "pci8136_hardware.hpp"
 #include "realtime.hpp"
 #include "rt_loop.hpp"
+#include "rt_overrides.hpp"
 #include "rt_telemetry.hpp"
 #include "supervisor.hpp"
 #include "timing_stats.hpp"
@@ -173,8 +173,8 @@ RunOutcome run_on_card(Pci8136Hardware& hw, PreparedRun& run, const RtRunOptions
     err << "armbench-rt: warning: no real-time guarantees (" << realtime_text(o.realtime, opt.hw.rt_priority)
         << "); running best effort\n";
   Supervisor supervisor(opt.hw);
-  o.loop = run_loop(hw, *run.controller, run.reference, supervisor, timing, record, stop, run.cfg.sample_period(),
-                    feed);
+  o.loop =
+      run_loop(hw, *run.controller, run.reference, supervisor, timing, record, stop, run.cfg.sample_period(), feed);
   o.outputs = check_outputs_zero(hw);
   hw.close();
   o.code = exit_code_after_stop(o.loop.trip.active() ? exit_code(o.loop.trip.reason) : kExitOk, o.outputs);
@@ -196,8 +196,9 @@ std::string summary_text(const PreparedRun& run, const RunOutcome& o, const Timi
 }
 
 // Outside the loop: metrics, time series, timing, learned state and run.txt into the staging directory.
-std::vector<experiment::MetricsRow> write_outputs(const fs::path& dir, PreparedRun& run, experiment::CycleRecord& record,
-                                                 const TimingRecorder& timing, const RunOutcome& o, const HwConfig& hw) {
+std::vector<experiment::MetricsRow> write_outputs(const fs::path& dir, PreparedRun& run,
+                                                  experiment::CycleRecord& record, const TimingRecorder& timing,
+                                                  const RunOutcome& o, const HwConfig& hw) {
   std::vector<experiment::MetricsRow> rows;
   if (record.cartesian) {
     for (std::size_t k = 0; k < record.size(); ++k) {
@@ -239,10 +240,10 @@ void announce_run(const RtRunOptions& opt, const PreparedRun& run) {
 void announce_end(const RtRunOptions& opt, const RunOutcome& o, const std::vector<experiment::MetricsRow>& rows) {
   if (opt.telemetry == nullptr) return;
   const TripReason r = o.loop.trip.reason;
-  const char* state = !o.loop.trip.active()        ? "finished"
-                      : r == TripReason::Signal    ? "stopped"
-                      : r == TripReason::CardIo    ? "failed"
-                                                   : "tripped";
+  const char* state = !o.loop.trip.active()     ? "finished"
+                      : r == TripReason::Signal ? "stopped"
+                      : r == TripReason::CardIo ? "failed"
+                                                : "tripped";
   const std::string message = o.loop.trip.active() ? describe(o.loop.trip, opt.hw) : "completed";
   opt.telemetry->run_ended(state, message + "; outputs: " + describe(o.outputs, opt.hw), rows);
 }

@@ -78,7 +78,8 @@ telemetry::Response RtTelemetry::Server::owner_handle(RtTelemetry& owner, const 
   const std::string_view target(req.target().data(), req.target().size());
   const std::string_view path = target.substr(0, target.find('?'));
   if (path == "/api/status") {
-    if (req.method() != http::verb::get) return telemetry::json_response(req, http::status::method_not_allowed, telemetry::error_body("GET"));
+    if (req.method() != http::verb::get)
+      return telemetry::json_response(req, http::status::method_not_allowed, telemetry::error_body("GET"));
     return telemetry::json_response(req, http::status::ok, owner.status());
   }
   if (path == "/api/run") {
@@ -103,7 +104,8 @@ telemetry::Response RtTelemetry::offer_run(const telemetry::Request& req) {
   try {
     return telemetry::json_response(req, http::status::ok, gate->offer(body));
   } catch (const RunRefused& e) {
-    return telemetry::json_response(req, static_cast<http::status>(e.status()), telemetry::error_body(e.what(), e.field()));
+    return telemetry::json_response(req, static_cast<http::status>(e.status()),
+                                    telemetry::error_body(e.what(), e.field()));
   }
 }
 

@@ -41,11 +41,11 @@ namespace armbench::hw {
 
 struct TelemetryOptions {
   std::string bind = "127.0.0.1";
-  unsigned short port = 8765;          ///< 0: any free port (printed)
-  std::string token;                   ///< required for a bind other than loopback
-  std::size_t ring_capacity = 8192;    ///< samples (41 s at 200 Hz with no reader)
-  std::size_t queue_limit = 2048;      ///< messages waiting per client
-  std::size_t client_limit = 16;       ///< WebSocket clients at once
+  unsigned short port = 8765;        ///< 0: any free port (printed)
+  std::string token;                 ///< required for a bind other than loopback
+  std::size_t ring_capacity = 8192;  ///< samples (41 s at 200 Hz with no reader)
+  std::size_t queue_limit = 2048;    ///< messages waiting per client
+  std::size_t client_limit = 16;     ///< WebSocket clients at once
 };
 
 using SampleRing = telemetry::SpscRing<telemetry::LiveSample>;

@@ -86,14 +86,15 @@ using CaseClass = py::class_<CaseData>;
 /// The sampled reference and the plant the runner builds for it.
 void def_reference(CaseClass& c) {
   c.def_property_readonly("control_rate_hz", [](const CaseData& d) { return d.cfg.control_rate_hz; })
-      .def_property_readonly("sample_period", [](const CaseData& d) { return d.cfg.sample_period(); },
-                             "1 / control_rate_hz, s.")
+      .def_property_readonly(
+          "sample_period", [](const CaseData& d) { return d.cfg.sample_period(); }, "1 / control_rate_hz, s.")
       .def_property_readonly(
           "physics_steps_per_sample",
           [](const CaseData& d) { return std::llround(d.cfg.sample_period() / d.cfg.plant.physics_dt); },
           "Physics steps in one control sample (as the runner advances the plant).")
       .def_property_readonly("seed", [](const CaseData& d) { return d.cfg.seed; })
-      .def_property_readonly("t", [](const CaseData& d) { return d.reference.t; }, "Sample times, s.")
+      .def_property_readonly(
+          "t", [](const CaseData& d) { return d.reference.t; }, "Sample times, s.")
       .def_property_readonly("reference", &joints, "Joint references, one row per sample (K x 6, mm / deg).")
       .def_property_readonly("tool_reference", &tool,
                              "Planned tool-point path (K x 3, mm) of a workspace case, None for joint_sine.")
@@ -112,8 +113,9 @@ void def_controllers(CaseClass& c) {
          return names;
        },
        "The case's controllers, in its order.")
-      .def_property_readonly("initial_state_from", [](const CaseData& d) { return d.cfg.initial_state_from; },
-                             "Run directory whose learned_<controller>.txt the case starts from ('' for none).")
+      .def_property_readonly(
+          "initial_state_from", [](const CaseData& d) { return d.cfg.initial_state_from; },
+          "Run directory whose learned_<controller>.txt the case starts from ('' for none).")
       .def(
           "controller_kind",
           [](const CaseData& d, const std::string& name) {
@@ -128,8 +130,9 @@ void def_controllers(CaseClass& c) {
           py::arg("name"),
           "Every parameter of the named controller as the case sets it ({key: text}; "
           "Controller(kind, case.controller_parameters(name), case.sample_period)).")
-      .def("cycles", [](const CaseData& d, const std::string& name) { return find(d, name).cycles; }, py::arg("name"),
-           "The reported cycle count of the named controller.");
+      .def(
+          "cycles", [](const CaseData& d, const std::string& name) { return find(d, name).cycles; }, py::arg("name"),
+          "The reported cycle count of the named controller.");
 }
 
 }  // namespace
@@ -144,11 +147,14 @@ model.actuators (as `armbench run --actuators`); overrides are "KEY=VALUE" texts
 ("controllers.sofc.gamma=0.5", "plant.actuators.J3.motor.kt=0.06"); armbench.Env takes a dict.)doc");
   c.def(py::init(&load), py::arg("yaml"), py::arg("actuators") = py::none(),
         py::arg("overrides") = std::vector<std::string>{})
-      .def_property_readonly("name", [](const CaseData& d) { return d.cfg.name; }, "The case name (metrics.csv).")
+      .def_property_readonly(
+          "name", [](const CaseData& d) { return d.cfg.name; }, "The case name (metrics.csv).")
       .def_property_readonly("description", [](const CaseData& d) { return d.cfg.description; })
-      .def_property_readonly("file", [](const CaseData& d) { return d.cfg.file.string(); }, "The YAML read.")
-      .def_property_readonly("model", [](const CaseData& d) { return std::const_pointer_cast<ModelData>(d.model); },
-                             "The case's Model (URDF + actuators).");
+      .def_property_readonly(
+          "file", [](const CaseData& d) { return d.cfg.file.string(); }, "The YAML read.")
+      .def_property_readonly(
+          "model", [](const CaseData& d) { return std::const_pointer_cast<ModelData>(d.model); },
+          "The case's Model (URDF + actuators).");
   def_reference(c);
   def_controllers(c);
 }

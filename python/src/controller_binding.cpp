@@ -102,17 +102,19 @@ A bad kind, key or value raises ParameterError with the message a case file woul
 update(k, reference, measured) -> command: one sample (k = 0 after reset()), joint values in mm /
 deg, command in volts. It never raises on bad numbers: a NaN input is a fault (fault()) and the
 safety layer's action applies, as on the card.)doc")
-      .def(py::init<const std::string&, const py::dict&, double>(), py::arg("kind"),
-           py::arg("parameters") = py::dict(), py::arg("sample_period") = 0.005)
+      .def(py::init<const std::string&, const py::dict&, double>(), py::arg("kind"), py::arg("parameters") = py::dict(),
+           py::arg("sample_period") = 0.005)
       .def("update", &PyController::update, py::arg("k"), py::arg("reference"), py::arg("measured"),
            "One control sample: the command u*(k) in volts (num_joints values).")
-      .def("reset", [](PyController& c) { c.core().reset(); },
-           "Clears the dynamic state (previous error and command, fault), keeps what was learned: the "
-           "start of a learning cycle.")
+      .def(
+          "reset", [](PyController& c) { c.core().reset(); },
+          "Clears the dynamic state (previous error and command, fault), keeps what was learned: the "
+          "start of a learning cycle.")
       .def("last_command_parts", &PyController::last_command_parts,
            "(law, compensator) of the last command: the fuzzy law or PID part and u_R of eq. 17.")
       .def("fault", &PyController::fault, "The last fault: {'code', 'sample', 'joint'} ('none' when clear).")
-      .def("clear_fault", [](PyController& c) { c.core().clear_fault(); }, "Clears the latched fault.")
+      .def(
+          "clear_fault", [](PyController& c) { c.core().clear_fault(); }, "Clears the latched fault.")
       .def("save_state", &PyController::save_state,
            "The learned state (rule tables, network parameters, LM damping) as the text of a "
            "learned_<controller>.txt file.")
@@ -123,8 +125,8 @@ safety layer's action applies, as on the card.)doc")
       .def_property_readonly(
           "name", [](const PyController& c) { return std::string(c.core().name()); }, "The kind's name.")
       .def_property_readonly("num_joints", &PyController::n, "Joints controlled (6).")
-      .def_property_readonly("sample_period", [](const PyController& c) { return c.config().sample_period; },
-                             "The control period, s.");
+      .def_property_readonly(
+          "sample_period", [](const PyController& c) { return c.config().sample_period; }, "The control period, s.");
 }
 
 }  // namespace armbench::python

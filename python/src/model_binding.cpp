@@ -37,9 +37,8 @@ Eigen::Matrix4d tool_pose(const ModelData&, const Vector6& q) {
 }
 
 Vector6 ik(const ModelData& m, const Eigen::Vector3d& xyz_mm, double q6_deg) {
-  const kinematics::JointVector q = kinematics::solve_ik(xyz_mm / units::kMmPerM,
-                                                         experiment::joint_limits_from_model(m.robot),
-                                                         units::rad_from_deg(q6_deg));
+  const kinematics::JointVector q = kinematics::solve_ik(
+      xyz_mm / units::kMmPerM, experiment::joint_limits_from_model(m.robot), units::rad_from_deg(q6_deg));
   Vector6 out;
   units::joints_to_controller(std::span<const double>(q.data(), 6), std::span<double>(out.data(), 6));
   return out;
@@ -81,10 +80,12 @@ Joint values are in controller units: J1 (slide) in mm, J2..J6 in degrees.)doc")
              return std::const_pointer_cast<ModelData>(load(urdf->string(), actuators->string()));
            }),
            py::arg("urdf") = py::none(), py::arg("actuators") = py::none())
-      .def_property_readonly("name", [](const ModelData& d) { return d.robot.name; }, "The URDF robot name.")
-      .def_property_readonly("urdf", [](const ModelData& d) { return d.robot.source_file; }, "The URDF file read.")
-      .def_property_readonly("actuators_file", [](const ModelData& d) { return d.actuators_file; },
-                             "The actuator YAML read.")
+      .def_property_readonly(
+          "name", [](const ModelData& d) { return d.robot.name; }, "The URDF robot name.")
+      .def_property_readonly(
+          "urdf", [](const ModelData& d) { return d.robot.source_file; }, "The URDF file read.")
+      .def_property_readonly(
+          "actuators_file", [](const ModelData& d) { return d.actuators_file; }, "The actuator YAML read.")
       .def_property_readonly(
           "joint_names",
           [](const ModelData&) {
@@ -92,12 +93,13 @@ Joint values are in controller units: J1 (slide) in mm, J2..J6 in degrees.)doc")
             return names;
           },
           "URDF names of J1..J6.")
-      .def_property_readonly("lower", [](const ModelData& d) { return limits(d, false); },
-                             "Lower joint limits of the URDF, mm / deg.")
-      .def_property_readonly("upper", [](const ModelData& d) { return limits(d, true); },
-                             "Upper joint limits of the URDF, mm / deg.")
-      .def_property_readonly("total_mass", [](const ModelData& d) { return d.robot.total_mass(); },
-                             "Mass of every link with an <inertial>, kg.")
+      .def_property_readonly(
+          "lower", [](const ModelData& d) { return limits(d, false); }, "Lower joint limits of the URDF, mm / deg.")
+      .def_property_readonly(
+          "upper", [](const ModelData& d) { return limits(d, true); }, "Upper joint limits of the URDF, mm / deg.")
+      .def_property_readonly(
+          "total_mass", [](const ModelData& d) { return d.robot.total_mass(); },
+          "Mass of every link with an <inertial>, kg.")
       .def("fk", &fk, py::arg("q"),
            "Tool-point position (x, y, z) in mm of the D-H model at joints q (6 values, mm / deg), as "
            "`armbench fk`.")

@@ -101,18 +101,22 @@ void bind_run(py::module_& m) {
       },
       py::arg("case_yaml"), py::arg("out"), py::arg("controllers") = py::none(), py::arg("cycles") = py::none(),
       py::arg("seed") = py::none(), py::arg("initial_state") = py::none(), py::arg("actuators") = py::none(),
-      py::arg("overrides") = std::vector<std::string>{}, py::arg("jobs") = 2, py::arg("force") = false, py::arg("quiet") = true,
+      py::arg("overrides") = std::vector<std::string>{}, py::arg("jobs") = 2, py::arg("force") = false,
+      py::arg("quiet") = true,
       R"doc(Runs a case file as `armbench run CASE --out OUT` does and returns what it wrote (file paths).
 overrides: "KEY=VALUE" texts, as `--set KEY=VALUE` (experiment/overrides.hpp).
 
 The --out policy applies: a new path or an empty directory is written, a previous run's output only
 with force=True, anything else raises OutputRefused before anything is written. The GIL is
 released while the case runs. Use armbench.run() for the results as pandas DataFrames.)doc");
-  m.def("controller_kinds", [] {
-    std::vector<std::string> names;
-    for (const auto& p : control::kPresets) names.emplace_back(p.name);
-    return names;
-  }, "The controller kinds: flc, sofc, sfrbfnc, pid, hfnc, sofc_pid.");
+  m.def(
+      "controller_kinds",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& p : control::kPresets) names.emplace_back(p.name);
+        return names;
+      },
+      "The controller kinds: flc, sofc, sfrbfnc, pid, hfnc, sofc_pid.");
 }
 
 }  // namespace armbench::python

@@ -14,20 +14,15 @@ namespace armbench::app {
 
 std::vector<CommandEntry> all_commands() {
   return {
-      {"export", add_export_command},
-      {"fk", add_fk_command},
-      {"identify", add_identify_command},
-      {"ik", add_ik_command},
-      {"model", add_model_command},
-      {"params", add_params_command},
+      {"export", add_export_command},       {"fk", add_fk_command},
+      {"identify", add_identify_command},   {"ik", add_ik_command},
+      {"model", add_model_command},         {"params", add_params_command},
       {"readings", add_readings_command},
 #ifdef ARMBENCH_HAVE_RENDER
       {"render", add_render_command},
 #endif
-      {"reproduce", add_reproduce_command},
-      {"run", add_run_command},
-      {"serve", add_serve_command},
-      {"sweep", add_sweep_command},
+      {"reproduce", add_reproduce_command}, {"run", add_run_command},
+      {"serve", add_serve_command},         {"sweep", add_sweep_command},
   };
 }
 

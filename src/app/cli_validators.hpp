@@ -23,7 +23,8 @@ inline CLI::Validator finite_number() {
         if (!overflow && (text.empty() || r.ec != std::errc() || r.ptr != end))
           return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
         if (overflow) return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
-        if (!std::isfinite(v) || std::abs(v) > 1e6) return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
+        if (!std::isfinite(v) || std::abs(v) > 1e6)
+          return "'" + text.substr(0, 40) + "' is not a finite number within +-1e6";
         return "";
       },
       "FINITE", "finite_number");

@@ -21,7 +21,8 @@ namespace {
 std::function<int()> setup_export(CLI::App& root) {
   auto o = std::make_shared<exporting::ExportOptions>();
   CLI::App* cmd = root.add_subcommand(
-      "export", "A run directory as MATLAB .mat, and its fuzzy laws as .fis (Fuzzy Logic Toolbox) and .fll (fuzzylite)");
+      "export",
+      "A run directory as MATLAB .mat, and its fuzzy laws as .fis (Fuzzy Logic Toolbox) and .fll (fuzzylite)");
   cmd->footer(kExitCodeFooter);
   cmd->add_option("run_dir", o->run_dir, "a run directory of `armbench run`, e.g. results/case2")->required();
   cmd->add_option("--case", o->case_yaml, "the case file it was run from (its controllers' parameters)")->required();
@@ -29,8 +30,10 @@ std::function<int()> setup_export(CLI::App& root) {
       ->required();
   cmd->add_flag("--force", o->force, "replace --out when it holds a previous armbench export");
   auto sets = std::make_shared<std::vector<std::string>>();
-  add_set_option(cmd, *sets)->description("KEY=VALUE, repeatable: the --set the run was made with (its manifest's "
-                                          "\"overrides\"; another list is refused)");
+  add_set_option(cmd, *sets)
+      ->description(
+          "KEY=VALUE, repeatable: the --set the run was made with (its manifest's "
+          "\"overrides\"; another list is refused)");
   return [o, sets]() {
     o->overrides = experiment::parse_overrides(*sets);
     const exporting::ExportResult r = exporting::export_run(*o);

@@ -36,7 +36,6 @@ std::function<int()> setup_fk(CLI::App& root) {
   };
 }
 
-
 }  // namespace
 
 std::function<int()> add_fk_command(CLI::App& root) { return setup_fk(root); }

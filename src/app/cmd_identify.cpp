@@ -40,13 +40,13 @@ std::function<int()> setup_identify(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   armbench::app::add_set_option(cmd, args->sets)
-      ->description("KEY=VALUE, repeatable: override a key of every experiment's case (seed, controllers.pid.pid.kp, "
-                    "plant.friction) or of the starting model (plant.actuators.J3.motor.kt); validated like the files");
+      ->description(
+          "KEY=VALUE, repeatable: override a key of every experiment's case (seed, controllers.pid.pid.kp, "
+          "plant.friction) or of the starting model (plant.actuators.J3.motor.kt); validated like the files");
   return [args]() -> int {
     const experiment::Overrides overrides = experiment::parse_overrides(args->sets);
     if (args->throughput > 0) {
-      const auto t =
-          identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput), overrides);
+      const auto t = identify::measure_throughput(args->spec, static_cast<std::size_t>(args->throughput), overrides);
       std::cout << "evaluations: " << t.evaluations << "\n1 thread: " << identify::fmt(t.per_second_1)
                 << " eval/s\n2 threads: " << identify::fmt(t.per_second_2)
                 << " eval/s\nscaling: " << identify::fmt(t.per_second_2 / t.per_second_1)
@@ -65,9 +65,8 @@ std::function<int()> setup_identify(CLI::App& root) {
     const identify::IdentifySummary s = identify::run_identification(o);
     if (!args->quiet)
       std::cerr << "[identify] wrote " << args->out << ": objective " << identify::fmt(s.objective_before) << " -> "
-                << identify::fmt(s.objective_after) << ", " << s.evaluations << " evaluations ("
-                << s.from_checkpoint << " from the cache) in " << identify::fmt(s.wall_s) << " s on "
-                << s.threads << " threads\n";
+                << identify::fmt(s.objective_after) << ", " << s.evaluations << " evaluations (" << s.from_checkpoint
+                << " from the cache) in " << identify::fmt(s.wall_s) << " s on " << s.threads << " threads\n";
     return 0;
   };
 }

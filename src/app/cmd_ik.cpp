@@ -81,7 +81,6 @@ std::function<int()> setup_ik(CLI::App& root) {
   };
 }
 
-
 }  // namespace
 
 std::function<int()> add_ik_command(CLI::App& root) { return setup_ik(root); }

@@ -58,7 +58,6 @@ std::function<int()> setup_model(CLI::App& root) {
   };
 }
 
-
 }  // namespace
 
 std::function<int()> add_model_command(CLI::App& root) { return setup_model(root); }

@@ -95,7 +95,8 @@ std::string reference(const ParamsArgs& a) {
   const model::ActuatorSet actuators = model::load_actuators(a.actuators);
   std::ostringstream s;
   s << kReferenceTitle << "\n\n"
-    << kReferenceOrigin << " --out docs/parameters.md --force` from the parameter schemas\n"
+    << kReferenceOrigin
+    << " --out docs/parameters.md --force` from the parameter schemas\n"
        "(`src/control/controller_schema.cpp`, `src/plant/plant_options_schema.cpp`,\n"
        "`src/model/actuator_schema.cpp`); do not edit it by hand. `ctest -R ParameterReference` fails\n"
        "when it is stale. Each parameter is declared once there; the default is the member initializer\n"
@@ -146,13 +147,13 @@ std::function<int()> setup_params(CLI::App& root) {
       "params", "The parameter reference: every controller and plant parameter with unit, default, bounds, source");
   cmd->add_option("filter", args->filter, "only the keys containing this text, e.g. sofc. or motor.kt");
   cmd->add_option("--actuators", args->actuators, "actuator YAML whose values are listed")->capture_default_str();
-  cmd->add_option("--out", args->out, "write the reference (markdown) to this new file (an existing one only with "
+  cmd->add_option("--out", args->out,
+                  "write the reference (markdown) to this new file (an existing one only with "
                   "--force, and only a previous reference)");
   cmd->add_flag("--force", args->force, "replace --out when it holds a previous parameter reference");
   cmd->add_option("--check", args->check, "exit 1 unless this file holds exactly the generated reference");
   return [args]() { return run(*args); };
 }
-
 
 }  // namespace
 

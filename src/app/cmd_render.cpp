@@ -79,7 +79,7 @@ int run_render(const RenderArgs& a) {
   experiment::StagingDir staging(a.out_dir);
   const int status = render_into(a, staging.path().string());
   nlohmann::json manifest;
-  manifest["tool"] = "armbench";  // the identification of every armbench manifest (manifest.hpp)
+  manifest["tool"] = "armbench";           // the identification of every armbench manifest (manifest.hpp)
   manifest["armbench_output"] = "render";  // which kind, for the --out policy
   manifest["case"] = a.case_dir;
   manifest["controller"] = a.controller;
@@ -137,8 +137,8 @@ int render_into(const RenderArgs& a, const std::string& out_dir) {
 
 std::function<int()> setup(CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub =
-      root.add_subcommand("render", "Render stills, frames and an MP4 of a recorded run (Fig. 10(b) is scripts/plot's)");
+  CLI::App* sub = root.add_subcommand(
+      "render", "Render stills, frames and an MP4 of a recorded run (Fig. 10(b) is scripts/plot's)");
   sub->add_option("--case", args->case_dir, "case run directory holding timeseries_<controller>_c<cycle>.csv")
       ->required();
   sub->add_option("--out", args->out_dir,
@@ -162,7 +162,6 @@ std::function<int()> setup(CLI::App& root) {
   sub->add_flag("--no-video", args->no_video, "do not encode motion.mp4 even when ffmpeg is installed");
   return [args] { return run_render(*args); };
 }
-
 
 }  // namespace
 

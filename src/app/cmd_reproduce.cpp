@@ -70,8 +70,7 @@ void write_thresholds(const experiment::ReproduceResult& r, const ReproduceArgs&
 // The bounds table on stdout; the number of bounds exceeded.
 int check_thresholds(const experiment::Thresholds& thresholds, const experiment::ReproduceResult& r) {
   int failed = 0;
-  for (const auto& c : r.cases)
-  {
+  for (const auto& c : r.cases) {
     std::vector<std::string> ran;
     for (const auto& [name, cycles] : c.reported_cycles) ran.push_back(name);
     failed += experiment::check_and_print_thresholds(thresholds, c.case_name, c.rows, ran, std::cout);
@@ -95,7 +94,8 @@ int run_reproduce(const ReproduceArgs& a) {
   std::optional<experiment::Thresholds> thresholds;
   if (!a.check_thresholds.empty()) {
     thresholds = experiment::load_thresholds(a.check_thresholds);
-    experiment::check_threshold_cases(*thresholds, {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
+    experiment::check_threshold_cases(*thresholds,
+                                      {std::begin(experiment::kPaperCases), std::end(experiment::kPaperCases)});
   }
   check_reproduce_out(a);
   experiment::ReproduceOptions o;
@@ -106,9 +106,10 @@ int run_reproduce(const ReproduceArgs& a) {
   o.argv = armbench::app::invocation_argv();
   if (!a.actuators.empty()) o.actuators = a.actuators;
   o.overrides = experiment::parse_overrides(a.sets);
-  int render_status = 0;  // a failed rendering keeps every number but is not a success
+  int render_status = 0;                    // a failed rendering keeps every number but is not a success
   experiment::BeforePublish render_staged;  // the pictures go into the staged tree, before it is published
-  if (!a.no_render) render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
+  if (!a.no_render)
+    render_staged = [&](const experiment::ReproduceResult& staged) { render_status = render_cases(staged, a); };
   const experiment::ReproduceResult r = experiment::run_reproduction(o, render_staged);
   print_summary(r, a.jobs);
   if (!a.write_thresholds.empty()) write_thresholds(r, a);

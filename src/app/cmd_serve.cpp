@@ -6,8 +6,8 @@
 #include "app/cli_validators.hpp"
 #include "app/command_registry.hpp"
 #include "dashboard/serve.hpp"
-#include "telemetry/exposure.hpp"
 #include "experiment/cli_support.hpp"
+#include "telemetry/exposure.hpp"
 
 #ifndef ARMBENCH_SOURCE_DIR
 #define ARMBENCH_SOURCE_DIR "."

@@ -42,7 +42,8 @@ struct SlurmArgs {
 int default_jobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 int run_sweep_command(const SweepArgs& a) {
-  if (a.file.empty()) throw experiment::UsageError("sweep: a sweep file is required (armbench sweep SWEEP.yaml --out DIR)");
+  if (a.file.empty())
+    throw experiment::UsageError("sweep: a sweep file is required (armbench sweep SWEEP.yaml --out DIR)");
   if (a.out.empty()) throw experiment::UsageError("sweep: --out is required");
   sweep::SweepOptions o;
   o.out = a.out;
@@ -57,8 +58,8 @@ int run_sweep_command(const SweepArgs& a) {
                 "sweep: %zu of %zu points in this run (%zu resumed), %zu failed; %.1f s simulated in %.2f s wall "
                 "(%.1f simulated s per wall s, %d jobs)%s%s\n",
                 s.ran, s.selected, s.skipped, s.failed, s.simulated_time_s, s.wall_time_s,
-                s.wall_time_s > 0 ? s.simulated_time_s / s.wall_time_s : 0.0, o.jobs,
-                s.table_written ? " -> " : "", s.table_written ? (fs::path(a.out) / "table.csv").c_str() : "");
+                s.wall_time_s > 0 ? s.simulated_time_s / s.wall_time_s : 0.0, o.jobs, s.table_written ? " -> " : "",
+                s.table_written ? (fs::path(a.out) / "table.csv").c_str() : "");
   std::cout << line;
   return s.failed > 0 ? app::kExitError : 0;
 }
@@ -98,8 +99,9 @@ int run_slurm_command(const SlurmArgs& a) {
     std::cerr << "armbench: warning: " << local << " (--allow-local-out)\n";
   }
   if (a.dry_run) {
-    std::cout << "# " << (o.out / "slurm/array.sbatch").string() << "\n" << sweep::array_script(o) << "\n# "
-              << (o.out / "slurm/merge.sbatch").string() << " (--dependency=afterany:<array job>)\n"
+    std::cout << "# " << (o.out / "slurm/array.sbatch").string() << "\n"
+              << sweep::array_script(o) << "\n# " << (o.out / "slurm/merge.sbatch").string()
+              << " (--dependency=afterany:<array job>)\n"
               << sweep::merge_script(o);
     return 0;
   }
@@ -123,7 +125,8 @@ void add_slurm(CLI::App* sweep_cmd, const std::shared_ptr<SlurmArgs>& s) {
   slurm->add_option("sweep", s->file, "sweep YAML")->required();
   slurm->add_option("--out", s->out, "sweep directory, on a filesystem every node shares")->required();
   slurm->add_option("--tasks", s->tasks, "array tasks (shards), 1..100000")->check(app::plain_integer(1, 100000));
-  slurm->add_option("--cpus-per-task", s->cpus, "threads per task (--jobs of each shard)")->check(app::plain_integer(1, 1024));
+  slurm->add_option("--cpus-per-task", s->cpus, "threads per task (--jobs of each shard)")
+      ->check(app::plain_integer(1, 1024));
   slurm->add_option("--partition", s->partition, "Slurm partition");
   slurm->add_option("--time", s->time, "time limit per task, e.g. 00:30:00");
   slurm->add_option("--sbatch-arg", s->sbatch_args, "extra #SBATCH line, repeatable; write it as --sbatch-arg=--mem=4G")

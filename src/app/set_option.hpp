@@ -1,7 +1,8 @@
 #pragma once
 // The `--set KEY=VALUE` option of every command that reads a case, a controller or a plant
-// (run, reproduce, sweep, identify, readings, export; armbench-rt's is hw/src/rt_overrides.hpp): repeatable, one KEY=VALUE per occurrence (so `--set a=1 case.yaml`
-// never swallows the case file). The keys and their meaning: experiment/overrides.hpp.
+// (run, reproduce, sweep, identify, readings, export; armbench-rt's is hw/src/rt_overrides.hpp): repeatable, one
+// KEY=VALUE per occurrence (so `--set a=1 case.yaml` never swallows the case file). The keys and their meaning:
+// experiment/overrides.hpp.
 #include <CLI/CLI.hpp>
 
 #include <string>

@@ -21,8 +21,7 @@ inline std::string read_input_file(const std::string& path, std::uintmax_t max_b
   if (!fs::is_regular_file(st))
     throw ConfigError(path, 0, "", "", "not a regular file (a directory, device or FIFO is never read)");
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec || size > max_bytes)
-    throw ConfigError(path, 0, "", "", "larger than " + std::to_string(max_bytes) + " bytes");
+  if (ec || size > max_bytes) throw ConfigError(path, 0, "", "", "larger than " + std::to_string(max_bytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "", "", "cannot be read");
   std::ostringstream text;

@@ -55,18 +55,20 @@ constexpr long kMaxYamlNodes = 1'000'000;  // aliases can make a small text a hu
 
 void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth, long& visited) {
   if (++visited > kMaxYamlNodes)
-    throw ConfigError(file, mark_line(n), path, "", "more than " + std::to_string(kMaxYamlNodes) +
-                                                        " nodes (anchors and aliases expanded)");
+    throw ConfigError(file, mark_line(n), path, "",
+                      "more than " + std::to_string(kMaxYamlNodes) + " nodes (anchors and aliases expanded)");
   if (depth > kMaxYamlDepth)
     throw ConfigError(file, mark_line(n), path, "", "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels");
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, visited);
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, visited);
   } else if (n.IsMap()) {
     std::vector<std::string> seen;
     for (const auto& kv : n) {
       if (!kv.first.IsScalar())
-        throw ConfigError(file, mark_line(kv.first), path, "", "a mapping key must be a plain scalar, not a "
-                                                                  "sequence or mapping");
+        throw ConfigError(file, mark_line(kv.first), path, "",
+                          "a mapping key must be a plain scalar, not a "
+                          "sequence or mapping");
       const std::string key = kv.first.Scalar();
       if (std::find(seen.begin(), seen.end(), key) != seen.end())
         throw ConfigError(file, mark_line(kv.first), child_path(path, key), "", "duplicate key");

@@ -1,6 +1,5 @@
 #include "dashboard/http_routes.hpp"
 
-
 namespace armbench::dashboard {
 
 namespace http = boost::beast::http;

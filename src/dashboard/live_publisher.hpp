@@ -21,8 +21,8 @@
 #include <mutex>
 #include <string>
 
-#include "telemetry/stream_hub.hpp"
 #include "experiment/run_monitor.hpp"
+#include "telemetry/stream_hub.hpp"
 
 namespace armbench::dashboard {
 

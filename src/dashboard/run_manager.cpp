@@ -108,9 +108,13 @@ int RunManager::next_serial() const {
 json RunManager::status_locked() const {
   if (runs_.empty()) return {{"state", "idle"}, {"dropped", hub_.dropped()}};
   const Summary& s = runs_.back();
-  json j = {{"state", s.state},     {"run_id", s.id},
-            {"case", s.case_name},  {"output", "/runs/" + s.id + "/"},
-            {"message", s.message}, {"dropped", hub_.dropped()}, {"controllers", s.controllers}};
+  json j = {{"state", s.state},
+            {"run_id", s.id},
+            {"case", s.case_name},
+            {"output", "/runs/" + s.id + "/"},
+            {"message", s.message},
+            {"dropped", hub_.dropped()},
+            {"controllers", s.controllers}};
   if (publisher_) {
     j["speed"] = publisher_->speed();
     j["stream_rate_hz"] = publisher_->stream_rate_hz();

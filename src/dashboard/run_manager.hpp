@@ -42,7 +42,7 @@ class RunManager {
   RunManager& operator=(const RunManager&) = delete;
 
   void start(RunPlan plan);  ///< from one thread (the server's)
-  bool pause(bool paused);  ///< false when nothing runs
+  bool pause(bool paused);   ///< false when nothing runs
   bool set_speed(double speed);
   bool stop();
   bool busy() const;

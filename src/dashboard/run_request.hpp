@@ -52,8 +52,8 @@ class RequestError : public std::runtime_error {
 struct RunPlan {
   std::string id, case_name;
   std::vector<std::string> controllers;  ///< what runs (the request's, or every one of the case)
-  std::filesystem::path case_file;  ///< the derived case file
-  experiment::RunOptions options;   ///< out = <runs_dir>/<id>
+  std::filesystem::path case_file;       ///< the derived case file
+  experiment::RunOptions options;        ///< out = <runs_dir>/<id>
   double speed = 1.0;
   double sample_period_s = 0.005;
 };

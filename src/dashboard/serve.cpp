@@ -20,9 +20,12 @@ int serve(const ServeOptions& options) {
   const HttpRoutes routes(options.dirs, runs);
   const auto address = net::ip::make_address(options.bind);
   const std::string session_id = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
-  telemetry::HttpServer server(ioc, {address, options.port},
-                               telemetry::ServerContext{[&routes](const telemetry::Request& req) { return routes.handle(req); },
-                                                        hub, options.token, {"armbench serve", session_id, 200.0}});
+  telemetry::HttpServer server(
+      ioc, {address, options.port},
+      telemetry::ServerContext{[&routes](const telemetry::Request& req) { return routes.handle(req); },
+                               hub,
+                               options.token,
+                               {"armbench serve", session_id, 200.0}});
   net::signal_set signals(ioc, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code&, int) {
     server.close();

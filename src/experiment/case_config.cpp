@@ -6,8 +6,8 @@
 #include "common/schema_yaml.hpp"
 #include "control/controller_factory.hpp"
 #include "experiment/controller_yaml.hpp"
-#include "plant/plant_options_schema.hpp"
 #include "experiment/results_format.hpp"
+#include "plant/plant_options_schema.hpp"
 
 namespace armbench::experiment {
 
@@ -45,8 +45,10 @@ double positive_time(const YamlNode& parent, std::string_view key) {
 
 double trajectory_seconds(const TrajectorySpec& s) {
   switch (s.kind) {
-    case TrajectoryKind::JointSine: return s.period_s + s.hold_s;
-    case TrajectoryKind::PointToPoint: return s.move_s + s.hold_s;
+    case TrajectoryKind::JointSine:
+      return s.period_s + s.hold_s;
+    case TrajectoryKind::PointToPoint:
+      return s.move_s + s.hold_s;
     case TrajectoryKind::Polyline:
       return static_cast<double>(s.corners_mm.size() - (s.closed ? 0 : 1)) * s.segment_s + s.hold_s;
   }
@@ -123,13 +125,14 @@ void load_model_and_plant(const YamlNode& root, const fs::path& base, CaseConfig
   read_parameters(plant, plant::plant_options_schema(), c.plant);
   c.control_rate_hz = root.positive("control_rate_hz");
   if (c.control_rate_hz > kMaxControlRateHz)
-    throw root.at("control_rate_hz").error("must be at most " + std::to_string(static_cast<int>(kMaxControlRateHz)) +
-                                           " Hz");
+    throw root.at("control_rate_hz")
+        .error("must be at most " + std::to_string(static_cast<int>(kMaxControlRateHz)) + " Hz");
   // The physics step must divide the control period so the zero-order hold lasts whole steps.
   const double steps = 1.0 / (c.control_rate_hz * c.plant.physics_dt);
   if (steps > kMaxStepsPerSample)
-    throw plant.at("physics_dt").error("more than " + std::to_string(static_cast<int>(kMaxStepsPerSample)) +
-                                       " physics steps per control sample (a work limit)");
+    throw plant.at("physics_dt")
+        .error("more than " + std::to_string(static_cast<int>(kMaxStepsPerSample)) +
+               " physics steps per control sample (a work limit)");
   if (steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6)
     throw plant.at("physics_dt").error("must divide the control period 1/control_rate_hz into whole steps");
 }
@@ -183,8 +186,9 @@ CaseConfig read_case(const YamlNode& root, const fs::path& yaml) {
   }
   c.trajectory = load_trajectory(root.at("trajectory"));
   if (trajectory_seconds(c.trajectory) * c.control_rate_hz > kMaxSamplesPerCycle)
-    throw root.at("trajectory").error("more than " + std::to_string(static_cast<long>(kMaxSamplesPerCycle)) +
-                                      " control samples per cycle (a work limit: duration x control_rate_hz)");
+    throw root.at("trajectory")
+        .error("more than " + std::to_string(static_cast<long>(kMaxSamplesPerCycle)) +
+               " control samples per cycle (a work limit: duration x control_rate_hz)");
   const int default_cycles = cycle_count(root, "cycles", 1, 1);
   if (root.has("initial_state_from")) {
     c.initial_state_from = root.string("initial_state_from");

@@ -83,7 +83,8 @@ struct CaseConfig {
   std::vector<ControllerRun> controllers;
   std::string initial_state_from;  ///< empty: start from the controllers' initial (empty) state
   int initial_state_line = 0;      ///< line of initial_state_from in the file, for errors
-  Overrides overrides;  ///< --set edits applied to the case file; those of the actuator file wait for load_case_actuators
+  Overrides
+      overrides;  ///< --set edits applied to the case file; those of the actuator file wait for load_case_actuators
 
   double sample_period() const { return 1.0 / control_rate_hz; }
   const ControllerRun* find(const std::string& controller) const;

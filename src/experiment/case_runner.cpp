@@ -208,8 +208,7 @@ CaseResult write_outputs(const PreparedCase& p, const fs::path& dir) {
   return result;
 }
 
-void write_case_manifest(const PreparedCase& p, const CaseResult& result, const RunOptions& opt,
-                         const fs::path& dir) {
+void write_case_manifest(const PreparedCase& p, const CaseResult& result, const RunOptions& opt, const fs::path& dir) {
   ManifestInputs mi;
   mi.case_name = p.cfg.name;
   mi.input_files = p.input_files;
@@ -247,7 +246,8 @@ std::string learned_state_text(const control::Controller& c) {
 
 ControllerCycles run_controller_cycles(const model::RobotModel& robot, const model::ActuatorSet& actuators,
                                        const plant::PlantOptions& popt, const ReferenceTable& ref,
-                                       const ControllerRun& run, const std::function<void(control::Controller&)>& load_state,
+                                       const ControllerRun& run,
+                                       const std::function<void(control::Controller&)>& load_state,
                                        const std::function<void(const CycleRecord&)>& after_cycle,
                                        RunMonitor* monitor) {
   ControllerCycles out;

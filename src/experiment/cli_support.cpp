@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <ostream>
-#include <string>
 #include <sstream>
+#include <string>
 #include <string_view>
 
 namespace armbench::experiment {
@@ -45,8 +45,7 @@ std::vector<std::string> parse_controller_list(const std::string& s) {
 
 std::string join_command_line(const std::vector<std::string>& argv) {
   // POSIX shell quoting: an argument with anything but [A-Za-z0-9_@%+=:,./-] goes in '...'.
-  static constexpr std::string_view kPlain =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_@%+=:,./-";
+  static constexpr std::string_view kPlain = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_@%+=:,./-";
   std::string s;
   for (const std::string& a : argv) {
     if (!s.empty()) s += ' ';
@@ -95,7 +94,8 @@ int check_and_print_thresholds(const Thresholds& t, const std::string& case_name
 void check_thresholds_cover(const Thresholds& t, const std::string& case_name,
                             const std::vector<std::string>& controllers) {
   for (const ThresholdEntry& e : t.entries)
-    if (e.case_name == case_name && std::find(controllers.begin(), controllers.end(), e.controller) != controllers.end())
+    if (e.case_name == case_name &&
+        std::find(controllers.begin(), controllers.end(), e.controller) != controllers.end())
       return;
   throw ConfigError(t.file, 0, "cases", case_name,
                     "no bounds for this case and its controllers: the gate would check nothing");

@@ -42,7 +42,7 @@ struct ManifestInputs {
   double simulated_time_s = 0.0;
   std::map<std::string, std::string> extra_versions;
   std::vector<std::string> controllers;
-  std::vector<std::string> argv;           ///< as given to the program; empty: a library caller
+  std::vector<std::string> argv;          ///< as given to the program; empty: a library caller
   nlohmann::json resolved_configuration;  ///< resolved_config.hpp
 };
 

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/csv_fields.hpp"
 #include "common/config_error.hpp"
+#include "common/csv_fields.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 
@@ -25,7 +25,6 @@ struct ErrorStats {
 };
 
 std::string fixed(double v) { return fixed6(v); }  // checked, never truncated (common/number_format.hpp)
-
 
 }  // namespace
 

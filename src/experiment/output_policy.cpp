@@ -124,8 +124,8 @@ std::optional<OutputKind> recognise_output(const fs::path& dir) {
     const std::optional<nlohmann::json> case1 = read_manifest(dir / "case1");
     if (case1 && is_legacy_run_manifest(*case1)) return OutputKind::reproduce;
   }
-  if (has_files(dir, {kIdentifyReportFileName, kIdentifyParametersFileName, kIdentifyHistoryFileName,
-                      kIdentifyFitFileName}))
+  if (has_files(dir,
+                {kIdentifyReportFileName, kIdentifyParametersFileName, kIdentifyHistoryFileName, kIdentifyFitFileName}))
     return OutputKind::identify;
   if (has_files(dir, {kReadingsCsvFileName, kReadingsMarkdownFileName})) return OutputKind::readings;
   return std::nullopt;

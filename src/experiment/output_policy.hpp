@@ -23,7 +23,7 @@
 namespace armbench::experiment {
 
 /// What a results directory holds; written as "armbench_output" into its manifest.json.
-enum class OutputKind { run, reproduce, render, sweep, exported, rt, identify, readings };  ///< exported: "export" 
+enum class OutputKind { run, reproduce, render, sweep, exported, rt, identify, readings };  ///< exported: "export"
 
 const char* output_kind_name(OutputKind kind);
 

@@ -5,9 +5,9 @@
 
 #include "common/strict_yaml.hpp"
 #include "control/controller_schema.hpp"
+#include "experiment/cli_support.hpp"
 #include "model/actuator_schema.hpp"
 #include "plant/plant_options_schema.hpp"
-#include "experiment/cli_support.hpp"
 
 namespace armbench::experiment {
 namespace {
@@ -28,7 +28,8 @@ struct Place {
     std::string s;
     for (const Segment& g : segments) {
       s.append(s.empty() ? "" : ".").append(g.key);
-      if (g.element) s.append("[").append(std::to_string(*g.element)).append("]");  // append: GCC 12 -Wrestrict false positive
+      if (g.element)
+        s.append("[").append(std::to_string(*g.element)).append("]");  // append: GCC 12 -Wrestrict false positive
     }
     return s;
   }
@@ -61,9 +62,7 @@ std::optional<std::size_t> split_index(const Override& o, std::string& last) {
   return static_cast<std::size_t>(std::stoul(digits));
 }
 
-bool is_controller_key(const std::string& key) {
-  return control::controller_schema().find(key) != nullptr;
-}
+bool is_controller_key(const std::string& key) { return control::controller_schema().find(key) != nullptr; }
 
 // controllers.<name>.<rest>: the controller's own keys, or its parameters block.
 std::vector<std::string> controller_place(const Override& o, std::vector<std::string> keys,
@@ -188,7 +187,8 @@ std::string hint(const Override& o, const ConfigError& e) {
 Override parse_override(std::string_view text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0 || eq + 1 == text.size())
-    throw UsageError("--set '" + std::string(text.substr(0, 80)) + "': expected KEY=VALUE, e.g. controllers.sofc.gamma=3");
+    throw UsageError("--set '" + std::string(text.substr(0, 80)) +
+                     "': expected KEY=VALUE, e.g. controllers.sofc.gamma=3");
   Override o{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
   if (o.key.find_first_of(" \t\n=") != std::string::npos)
     throw UsageError("--set '" + std::string(text.substr(0, 80)) + "': a key has no spaces");

@@ -76,10 +76,10 @@ struct OverrideParameter {
 OverrideParameter override_parameter(const std::string& key);
 
 /// Sets the overrides of `document` in `tree` (the root of that document; YAML::Node is a handle
-/// that shares its node, so the edit made through a copy of it reaches the caller's tree), in order. `case_tree` is the case document, consulted for the
-/// controller names (equal to `tree` for the case document). ConfigError naming the override when
-/// a place cannot hold the value (a scalar on the way, no list at KEY[i], a controller not in the
-/// case, a VALUE that is not YAML).
+/// that shares its node, so the edit made through a copy of it reaches the caller's tree), in order. `case_tree` is the
+/// case document, consulted for the controller names (equal to `tree` for the case document). ConfigError naming the
+/// override when a place cannot hold the value (a scalar on the way, no list at KEY[i], a controller not in the case, a
+/// VALUE that is not YAML).
 void apply_overrides(const YAML::Node& tree, const Overrides& overrides, OverrideDocument document,
                      const YAML::Node& case_tree);
 /// The overrides of the case document itself.

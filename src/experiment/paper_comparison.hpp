@@ -56,10 +56,10 @@ struct ClaimResult {
   std::string statement;  ///< what the paper claims
   std::string unit;       ///< of sofc / sfrbfnc: mm, deg, V or cycles
   bool holds = false;
-  bool evaluated = false;  ///< false when the numbers needed are missing
-  std::optional<double> sofc, sfrbfnc;            ///< the two numbers compared
-  std::optional<int> sofc_cycle, sfrbfnc_cycle;   ///< the cycle each number belongs to (cycle count: cycles run)
-  std::string numbers;     ///< the same numbers as prose, for the README and the console
+  bool evaluated = false;                        ///< false when the numbers needed are missing
+  std::optional<double> sofc, sfrbfnc;           ///< the two numbers compared
+  std::optional<int> sofc_cycle, sfrbfnc_cycle;  ///< the cycle each number belongs to (cycle count: cycles run)
+  std::string numbers;                           ///< the same numbers as prose, for the README and the console
 };
 std::vector<ClaimResult> evaluate_claims(const std::vector<CaseRun>& runs);
 

@@ -74,7 +74,8 @@ void HealthRecorder::end_cycle(const control::NetworkState& network, const std::
   tables_.push_back(tables);
   const auto P = static_cast<std::size_t>(network.theta.size());
   widths_.clear();
-  for (std::size_t i = P >= hidden_ ? P - hidden_ : P; i < P; ++i) widths_.push_back(network.theta[static_cast<Eigen::Index>(i)]);
+  for (std::size_t i = P >= hidden_ ? P - hidden_ : P; i < P; ++i)
+    widths_.push_back(network.theta[static_cast<Eigen::Index>(i)]);
 }
 
 // H5, H6: the compensation's change from the first cycle to the last, its variation and size.

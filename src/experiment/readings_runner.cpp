@@ -15,8 +15,8 @@
 #include "experiment/metrics.hpp"
 #include "experiment/output_policy.hpp"
 #include "experiment/readings_health.hpp"
-#include "experiment/results_format.hpp"
 #include "experiment/reference.hpp"
+#include "experiment/results_format.hpp"
 #include "experiment/simulation_runner.hpp"
 #include "experiment/staging_dir.hpp"
 #include "model/actuator_model.hpp"
@@ -91,8 +91,8 @@ void run_row(Row& row, int cycles, const model::RobotModel& robot, const model::
       if (!row.trace) continue;
       char line[320];
       const auto& u = r.network[k];
-      std::snprintf(line, sizeof line, "%d,%zu,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", c, k, r.t[k], u[0], u[1],
-                    u[2], u[3], u[4], mu[k], width[k], activity[k]);
+      std::snprintf(line, sizeof line, "%d,%zu,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", c, k, r.t[k], u[0],
+                    u[1], u[2], u[3], u[4], mu[k], width[k], activity[k]);
       trace << line;
     }
     rec.end_cycle(cc->learned_state().network, cc->learned_state().rule_tables);
@@ -117,9 +117,9 @@ std::string csv_text(const std::vector<Row>& rows) {
     const HealthFigures& h = r.health;
     s += r.id + "," + r.title + "," + r.candidate + "," + (r.chosen ? "yes" : "no") + "," + r.controller + "," +
          fmt(h.active_fraction) + "," + fmt(h.saturated_fraction) + "," + std::to_string(h.widths_at_min) + "," +
-         fmt(h.min_width) + "," + fmt(h.mu_at_max_fraction) + "," + fmt(h.mu_final) + "," +
-         fmt(h.change_first_last) + "," + fmt(h.variation_last) + "," + fmt(h.rms_last) + "," + network_verdict(h) +
-         "," + fmt(h.pinned_consequents) + "," + fmt(h.table_change_first) + "," + fmt(h.table_change_last) + "," +
+         fmt(h.min_width) + "," + fmt(h.mu_at_max_fraction) + "," + fmt(h.mu_final) + "," + fmt(h.change_first_last) +
+         "," + fmt(h.variation_last) + "," + fmt(h.rms_last) + "," + network_verdict(h) + "," +
+         fmt(h.pinned_consequents) + "," + fmt(h.table_change_first) + "," + fmt(h.table_change_last) + "," +
          rules_verdict(h) + "," + fmt(r.j3_rms_last) + "\n";
   }
   return s;
@@ -136,7 +136,8 @@ std::string markdown_text(const std::vector<Row>& rows, const fs::path& file, in
                   "is shown for information and is not used by the protocol.\n\n"
                   "| reading | candidate | chosen | steps 1-2 | controller | active | saturated | widths at min "
                   "| mu at max | change c1-cN (V) | variation | RMS u_R (V) | network | pinned rules | table change "
-                  "c1-c2 / last | rules | J3 RMS (deg, info) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                  "c1-c2 / last | rules | J3 RMS (deg, info) "
+                  "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     const HealthFigures& h = r.health;
     const bool n = h.has_network;
@@ -163,8 +164,9 @@ void run_all(std::vector<Row>& rows, int cycles, const CaseConfig& base, int job
     for (std::size_t i = next++; i < rows.size(); i = next++) {
       try {
         run_row(rows[i], cycles, robot, actuators, popt, ref);
-        if (!quiet) std::cerr << "[readings] " << rows[i].id << " " << rows[i].candidate << " " << rows[i].controller
-                              << ": " << network_verdict(rows[i].health) << "\n";
+        if (!quiet)
+          std::cerr << "[readings] " << rows[i].id << " " << rows[i].candidate << " " << rows[i].controller << ": "
+                    << network_verdict(rows[i].health) << "\n";
       } catch (...) {
         errors[i] = std::current_exception();
       }

@@ -31,7 +31,8 @@ namespace armbench::experiment {
 struct ReadingsOptions {
   std::filesystem::path file;  ///< the readings YAML
   std::filesystem::path out;
-  Overrides overrides;  ///< --set: edits of the base case (and its actuator file) under every candidate; named in readings.md
+  Overrides
+      overrides;  ///< --set: edits of the base case (and its actuator file) under every candidate; named in readings.md
   int jobs = 2;
   bool quiet = false;
   bool force = false;  ///< replace a previous readings output in `out` (output_policy.hpp)

@@ -60,7 +60,8 @@ void check_limits(const CaseConfig& cfg, const ReferenceTable& ref, const kinema
       const double lo = units::to_controller(kJointKinds[j], limits.lower[static_cast<Eigen::Index>(j)]);
       const double hi = units::to_controller(kJointKinds[j], limits.upper[static_cast<Eigen::Index>(j)]);
       const double q = ref.joints[k][j];
-      if (q < lo - 1e-9 || q > hi + 1e-9) throw trajectory_node(cfg, field).error(limits_message(j, q, ref.t[k], lo, hi));
+      if (q < lo - 1e-9 || q > hi + 1e-9)
+        throw trajectory_node(cfg, field).error(limits_message(j, q, ref.t[k], lo, hi));
     }
   }
 }

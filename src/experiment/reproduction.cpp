@@ -21,8 +21,12 @@ namespace {
 
 /// Entries of <out> that a reproduction writes; everything else in a previous <out> is carried.
 bool produced_by_reproduce(const std::string& name) {
-  static const std::set<std::string> produced = {"case1", "case2", "case3", std::string(kPaperComparisonFileName),
-                                                 std::string(kClaimsFileName), std::string(kManifestFileName)};
+  static const std::set<std::string> produced = {"case1",
+                                                 "case2",
+                                                 "case3",
+                                                 std::string(kPaperComparisonFileName),
+                                                 std::string(kClaimsFileName),
+                                                 std::string(kManifestFileName)};
   return produced.count(name) > 0;
 }
 
@@ -35,8 +39,8 @@ void carry_other_entries(const fs::path& previous, const fs::path& staged) {
     const std::string name = e.path().filename().string();
     if (produced_by_reproduce(name)) continue;
     const fs::path to = staged / name;
-    fs::copy(e.path(), to, fs::copy_options::recursive | fs::copy_options::create_hard_links |
-                               fs::copy_options::copy_symlinks, ec);
+    fs::copy(e.path(), to,
+             fs::copy_options::recursive | fs::copy_options::create_hard_links | fs::copy_options::copy_symlinks, ec);
     if (ec) {
       ec.clear();
       fs::remove_all(to, ec);
@@ -48,7 +52,7 @@ void carry_other_entries(const fs::path& previous, const fs::path& staged) {
 void write_top_manifest(const fs::path& dir, const ReproduceOptions& o) {
   nlohmann::json j;
   j["armbench_output"] = "reproduce";  // what the --out policy recognises (output_policy.hpp)
-  j["tool"] = "armbench";  // main's manifest identification (manifest.hpp)
+  j["tool"] = "armbench";              // main's manifest identification (manifest.hpp)
   j["format_version"] = kManifestFormatVersion;
   j["argv"] = o.argv;
   if (!o.argv.empty()) j["command_line"] = join_command_line(o.argv);

@@ -15,8 +15,8 @@
 //          outside the generated section) are carried into the new tree as hard links.
 // The --out policy (output_policy.hpp) is the caller's: this replaces whatever <out> holds.
 #include <filesystem>
-#include <optional>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "experiment/case_runner.hpp"
@@ -28,7 +28,7 @@ struct ReproduceOptions {
   std::filesystem::path experiments_dir;
   std::filesystem::path out;
   std::optional<std::filesystem::path> actuators;  ///< drive-train model for every case (default: the cases')
-  Overrides overrides;  ///< --set edits applied to every case (overrides.hpp)
+  Overrides overrides;                             ///< --set edits applied to every case (overrides.hpp)
   bool quiet = false;
   int jobs = 2;
   std::vector<std::string> argv;  ///< the program's argv as given, for the manifests

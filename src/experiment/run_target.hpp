@@ -5,7 +5,8 @@
 // --out policy (output_policy.hpp) is applied to options.out.
 //
 // Inputs : the case YAML, the RunOptions of the run (out, initial_state_dir), --force, extra inputs.
-// Output : the case as read (with options.overrides); ConfigError for a bad case file, OutputRefused when options.out may
+// Output : the case as read (with options.overrides); ConfigError for a bad case file, OutputRefused when options.out
+// may
 //          not be written. Nothing is created, moved or deleted.
 #include <filesystem>
 #include <vector>

@@ -34,8 +34,7 @@ void on_signal(int signo) {
 
 void remove_live_dirs_and_die() {
   unsigned char signo = 0;
-  while (::read(g_signal_pipe[0], &signo, 1) != 1) {
-  }
+  while (::read(g_signal_pipe[0], &signo, 1) != 1) {}
   std::lock_guard<std::mutex> lock(staging_registry_mutex());  // held until the process is gone
   for (const fs::path& d : live_dirs()) {
     // Worker threads may still be creating files in it: retry a few times.

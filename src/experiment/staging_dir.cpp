@@ -32,8 +32,7 @@ fs::path parent_of(const fs::path& final_dir) {
 fs::path make_staging_sibling(const fs::path& final_dir) {
   const fs::path parent = parent_of(final_dir);
   fs::create_directories(parent);
-  const std::string pattern =
-      (parent / (staging_prefix(final_dir) + std::to_string(::getpid()) + "-XXXXXX")).string();
+  const std::string pattern = (parent / (staging_prefix(final_dir) + std::to_string(::getpid()) + "-XXXXXX")).string();
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
   if (::mkdtemp(buf.data()) == nullptr) {

@@ -16,8 +16,7 @@ control::RuleTable learned_table(const std::string& text, std::size_t joint) {
   const std::string tag = "rule_table_J" + std::to_string(joint + 1);
   std::istringstream in(text);
   std::string token;
-  while (in >> token && token != tag) {
-  }
+  while (in >> token && token != tag) {}
   std::size_t count = 0;
   if (!in || !(in >> count) || count != 49)
     throw std::runtime_error("learned state: no section " + tag + " of 49 values");

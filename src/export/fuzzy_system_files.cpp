@@ -57,8 +57,7 @@ void fll_input(std::ostream& o, std::string_view name, double L) {
   o << "InputVariable: " << name << "\n  enabled: true\n  range: " << num(-L) << " " << num(L)
     << "\n  lock-range: true\n";
   for (int i = 0; i < control::kNumLabels; ++i)
-    o << "  term: " << kLabels[i] << (i == 0 || i == kLast ? " Trapezoid " : " Triangle ") << Points{i, L}
-      << "\n";
+    o << "  term: " << kLabels[i] << (i == 0 || i == kLast ? " Trapezoid " : " Triangle ") << Points{i, L} << "\n";
 }
 
 }  // namespace
@@ -76,15 +75,16 @@ std::string to_fis(const FuzzyJointSystem& sys) {
       o << "MF" << mf << "='" << RuleTerm{ie, iec} << "':'constant',[" << num(sys.table[ie][iec]) << "]\n";
   o << "\n[Rules]\n";
   for (int ie = 0, mf = 1; ie < control::kNumLabels; ++ie)
-    for (int iec = 0; iec < control::kNumLabels; ++iec, ++mf) o << ie + 1 << " " << iec + 1 << ", " << mf << " (1) : 1\n";
+    for (int iec = 0; iec < control::kNumLabels; ++iec, ++mf)
+      o << ie + 1 << " " << iec + 1 << ", " << mf << " (1) : 1\n";
   return o.str();
 }
 
 std::string to_fll(const FuzzyJointSystem& sys) {
   std::ostringstream o;
   o << "Engine: " << sys.name << "\ndescription: armbench fuzzy law of one joint: E = beta1 e, EC = beta2 ec, "
-    << "du = beta3 dU (V) with beta1 = " << num(sys.gains.beta_error) << ", beta2 = "
-    << num(sys.gains.beta_error_change) << ", beta3 = " << num(sys.gains.beta_output) << "\n";
+    << "du = beta3 dU (V) with beta1 = " << num(sys.gains.beta_error)
+    << ", beta2 = " << num(sys.gains.beta_error_change) << ", beta3 = " << num(sys.gains.beta_output) << "\n";
   fll_input(o, "E", sys.universe_limit);
   fll_input(o, "EC", sys.universe_limit);
   o << "OutputVariable: dU\n  enabled: true\n  range: " << num(-sys.output_limit) << " " << num(sys.output_limit)

@@ -20,11 +20,11 @@
 namespace armbench::exporting {
 
 struct FuzzyJointSystem {
-  std::string name;                 ///< e.g. "sofc_J1": the system's name in the file
-  control::RuleTable table{};       ///< [error label][error-change label], output-universe units
-  double universe_limit = 1.0;      ///< L
-  double output_limit = 1.0;        ///< |consequent| bound: the output's range
-  control::FuzzyGains gains;        ///< beta^1, beta^2, beta^3 (documentation of the scaling)
+  std::string name;             ///< e.g. "sofc_J1": the system's name in the file
+  control::RuleTable table{};   ///< [error label][error-change label], output-universe units
+  double universe_limit = 1.0;  ///< L
+  double output_limit = 1.0;    ///< |consequent| bound: the output's range
+  control::FuzzyGains gains;    ///< beta^1, beta^2, beta^3 (documentation of the scaling)
 };
 
 std::string to_fis(const FuzzyJointSystem& system);

@@ -23,7 +23,6 @@ struct Csv {
   std::vector<std::vector<std::string>> rows;
 };
 
-
 Csv read_csv(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");

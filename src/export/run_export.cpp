@@ -31,13 +31,13 @@ std::string read_text(const fs::path& file) {
 
 /// The case's controllers that the run directory holds a learned state of.
 std::map<std::string, control::ControllerConfig> run_controllers(const experiment::CaseConfig& cfg,
-                                                                  const fs::path& run_dir) {
+                                                                 const fs::path& run_dir) {
   std::map<std::string, control::ControllerConfig> found;
   for (const auto& c : cfg.controllers)
     if (fs::is_regular_file(run_dir / experiment::learned_state_file_name(c.name))) found.emplace(c.name, c.config);
   if (found.empty())
-    throw std::runtime_error(run_dir.string() + ": no learned_<controller>.txt of a controller of " + cfg.file.string() +
-                             " (is it a run directory of this case?)");
+    throw std::runtime_error(run_dir.string() + ": no learned_<controller>.txt of a controller of " +
+                             cfg.file.string() + " (is it a run directory of this case?)");
   return found;
 }
 
@@ -97,7 +97,8 @@ ExportResult export_run(const ExportOptions& o) {
   manifest["case"] = fs::absolute(o.case_yaml).string();
   if (!o.overrides.empty()) manifest["overrides"] = experiment::override_texts(o.overrides);
   manifest["files"] = result.files;
-  experiment::write_file_atomically(staging.path() / std::string(experiment::kManifestFileName), manifest.dump(2) + "\n");
+  experiment::write_file_atomically(staging.path() / std::string(experiment::kManifestFileName),
+                                    manifest.dump(2) + "\n");
   staging.commit();
   return result;
 }

@@ -30,7 +30,8 @@ Evaluator::Evaluator(const IdentifySpec& spec) : spec_(&spec) {
   needed_.assign(n, false);
   for (const Target& t : spec.targets) needed_[t.experiment] = true;
   for (std::size_t i = n; i-- > 0;)
-    if (needed_[i] && spec.experiments[i].chain_from >= 0) needed_[static_cast<std::size_t>(spec.experiments[i].chain_from)] = true;
+    if (needed_[i] && spec.experiments[i].chain_from >= 0)
+      needed_[static_cast<std::size_t>(spec.experiments[i].chain_from)] = true;
   initial_state_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& f = spec.experiments[i].initial_state_file;
@@ -70,7 +71,8 @@ void Evaluator::run_experiments(const std::vector<double>& values,
     }
     for (int c = 1; c <= x.run.cycles; ++c) {
       experiment::CycleRecord rec = experiment::run_cycle(plant, *controller, x.reference, x.run.name, c);
-      if (!finite_record(rec)) throw std::runtime_error(x.name + " cycle " + std::to_string(c) + ": non-finite samples");
+      if (!finite_record(rec))
+        throw std::runtime_error(x.name + " cycle " + std::to_string(c) + ": non-finite samples");
       for (std::size_t t = 0; t < spec_->targets.size(); ++t)
         if (spec_->targets[t].experiment == i && spec_->targets[t].cycle == c) per_target[t] = rec;
     }

@@ -25,8 +25,8 @@ namespace armbench::identify {
 inline constexpr double kPenalty = 1e6;
 
 struct TargetFit {
-  double ours = 0.0;                 ///< metric targets
-  std::vector<double> channel_rms;   ///< time series: RMS(ours - recorded) per channel
+  double ours = 0.0;                ///< metric targets
+  std::vector<double> channel_rms;  ///< time series: RMS(ours - recorded) per channel
 };
 
 struct Evaluation {

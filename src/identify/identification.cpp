@@ -60,17 +60,21 @@ IdentifySummary run_identification(const IdentifyOptions& o) {
            (in.before.valid ? "" : " (penalised: " + in.before.failure + ")"));
 
   EvaluationCache cache(o.out.string() + ".checkpoint", spec.text);
-  if (const std::size_t n = cache.load()) progress("[identify] resuming: " + std::to_string(n) + " points from the checkpoint");
+  if (const std::size_t n = cache.load())
+    progress("[identify] resuming: " + std::to_string(n) + " points from the checkpoint");
   SearchProblem problem;
   problem.dimensions = space.continuous();
   problem.combinations = space.combinations();
   problem.start_x = space.start_x();
-  problem.objective = [&](std::size_t c, const std::vector<double>& x) { return evaluator.evaluate(space.values(c, x)).objective; };
+  problem.objective = [&](std::size_t c, const std::vector<double>& x) {
+    return evaluator.evaluate(space.values(c, x)).objective;
+  };
   in.search = search(problem, spec.optimizer, threads, cache, progress);
 
   in.best_values = space.values(in.search.best_combination, in.search.best_x);
   in.after = evaluator.evaluate(in.best_values, true);
-  in.sensitivity = sensitivity(evaluator, space, in.search.best_combination, in.search.best_x, spec.identifiability, threads);
+  in.sensitivity =
+      sensitivity(evaluator, space, in.search.best_combination, in.search.best_x, spec.identifiability, threads);
   write_report(staging.path(), in);
   experiment::write_output_manifest(staging.path(), experiment::OutputKind::identify, "spec", spec.file);
   staging.commit();
@@ -96,9 +100,8 @@ ThroughputSummary measure_throughput(const std::filesystem::path& spec_file, std
   auto rate = [&](int threads, double& cpu_per_evaluation) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    parallel_for(points.size(), threads, [&](std::size_t i) {
-      evaluator.evaluate(space.values(i % space.combinations(), points[i]));
-    });
+    parallel_for(points.size(), threads,
+                 [&](std::size_t i) { evaluator.evaluate(space.values(i % space.combinations(), points[i])); });
     cpu_per_evaluation = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / n;
     return n / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };

@@ -20,7 +20,7 @@ namespace armbench::identify {
 struct IdentifyOptions {
   std::filesystem::path spec, out;
   experiment::Overrides overrides;  ///< --set (identify_spec.hpp: every experiment's case, the starting model)
-  int threads = 0;  ///< 0: the spec's optimizer.threads (0 there: every core)
+  int threads = 0;                  ///< 0: the spec's optimizer.threads (0 there: every core)
   bool quiet = false;
   bool force = false;  ///< replace a previous identification in `out` (experiment/output_policy.hpp)
 };

@@ -69,7 +69,7 @@ struct Experiment {
   experiment::ControllerRun run;  ///< the controller, with run.cycles the cycles run
   model::RobotModel robot;        ///< the case's URDF
   experiment::ReferenceTable reference;
-  int chain_from = -1;            ///< index of the experiment whose learned state starts this one
+  int chain_from = -1;  ///< index of the experiment whose learned state starts this one
   std::optional<std::filesystem::path> initial_state_file;  ///< from the case's initial_state_from
   int line = 0;
 };
@@ -93,13 +93,13 @@ struct Target {
 
 struct OptimizerSpec {
   std::uint64_t seed = 1;
-  int threads = 0;            ///< 0: every core (std::thread::hardware_concurrency)
+  int threads = 0;  ///< 0: every core (std::thread::hardware_concurrency)
   /// The global phase: "design" (Latin hypercube, one parallel batch) or an NLopt global method,
   /// "crs2" (controlled random search with local mutation) or "isres" (evolution strategy), each
   /// sequential within a combination (the combinations run in parallel).
   std::string global = "design";
-  int design = 24;            ///< global-phase evaluations per combination of choices
-  int starts = 2;             ///< best design points refined locally, per combination
+  int design = 24;               ///< global-phase evaluations per combination of choices
+  int starts = 2;                ///< best design points refined locally, per combination
   std::string local = "bobyqa";  ///< NLopt: bobyqa, sbplx, neldermead, cobyla
   int local_evaluations = 80;    ///< per start
   double step = 0.1;             ///< initial local step, normalized units (bounds = [0, 1])
@@ -113,7 +113,7 @@ struct IdentifiabilitySpec {
 
 struct IdentifySpec {
   std::filesystem::path file;
-  std::string text;  ///< the spec file's bytes and the overrides' texts (the checkpoint is tied to them)
+  std::string text;                 ///< the spec file's bytes and the overrides' texts (the checkpoint is tied to them)
   experiment::Overrides overrides;  ///< --set: applied to every experiment's case and to the starting model
   std::filesystem::path actuators_file;
   model::ActuatorSet start_actuators;

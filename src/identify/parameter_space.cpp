@@ -20,7 +20,8 @@ ParameterSpace::ParameterSpace(const std::vector<FitParameter>& parameters) : pa
 // Mixed radix: the first discrete parameter varies slowest.
 std::size_t ParameterSpace::choice_of(std::size_t combination, std::size_t discrete_index) const {
   std::size_t stride = 1;
-  for (std::size_t d = discrete_index + 1; d < discrete_.size(); ++d) stride *= (*parameters_)[discrete_[d]].choices.size();
+  for (std::size_t d = discrete_index + 1; d < discrete_.size(); ++d)
+    stride *= (*parameters_)[discrete_[d]].choices.size();
   return (combination / stride) % (*parameters_)[discrete_[discrete_index]].choices.size();
 }
 

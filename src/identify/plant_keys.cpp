@@ -30,7 +30,8 @@ KeyInfo plant_key_info(const std::string& key) {
 }
 
 double get_plant_value(const PlantValues& v, const std::string& key) {
-  if (starts_with(key, kActuatorPrefix)) return model::actuator_schema().get(v.actuators, key.substr(kActuatorPrefix.size()));
+  if (starts_with(key, kActuatorPrefix))
+    return model::actuator_schema().get(v.actuators, key.substr(kActuatorPrefix.size()));
   return plant::plant_options_schema().get(v.options, key.substr(kPlantPrefix.size()));
 }
 

@@ -6,23 +6,23 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/csv_fields.hpp"
 #include "common/config_error.hpp"
+#include "common/csv_fields.hpp"
 #include "common/input_file.hpp"
 
 namespace armbench::identify {
 namespace {
 
-constexpr std::pair<const char*, Quantity> kSuffixes[] = {
-    {"_ref", Quantity::Reference}, {"_meas", Quantity::Measured}, {"_err", Quantity::Error},
-    {"_u", Quantity::Command},     {"_u_fuzzy", Quantity::Fuzzy}, {"_u_net", Quantity::Network}};
-
+constexpr std::pair<const char*, Quantity> kSuffixes[] = {{"_ref", Quantity::Reference}, {"_meas", Quantity::Measured},
+                                                          {"_err", Quantity::Error},     {"_u", Quantity::Command},
+                                                          {"_u_fuzzy", Quantity::Fuzzy}, {"_u_net", Quantity::Network}};
 
 // The stem "J3" / "X": joint 0..5 or tool axis 0..2.
 std::optional<std::pair<bool, std::size_t>> parse_stem(const std::string& stem) {
   if (stem.size() == 2 && stem[0] == 'J' && stem[1] >= '1' && stem[1] <= '6')
     return std::pair{false, static_cast<std::size_t>(stem[1] - '1')};
-  if (stem.size() == 1 && stem[0] >= 'X' && stem[0] <= 'Z') return std::pair{true, static_cast<std::size_t>(stem[0] - 'X')};
+  if (stem.size() == 1 && stem[0] >= 'X' && stem[0] <= 'Z')
+    return std::pair{true, static_cast<std::size_t>(stem[0] - 'X')};
   return std::nullopt;
 }
 
@@ -103,12 +103,18 @@ double channel_value(const experiment::CycleRecord& rec, const Channel& c, std::
   }
   const std::size_t j = c.index;
   switch (c.quantity) {
-    case Quantity::Reference: return rec.reference[k][j];
-    case Quantity::Measured: return rec.measured[k][j];
-    case Quantity::Error: return rec.reference[k][j] - rec.measured[k][j];
-    case Quantity::Command: return rec.command[k][j];
-    case Quantity::Fuzzy: return rec.fuzzy[k][j];
-    case Quantity::Network: return rec.network[k][j];
+    case Quantity::Reference:
+      return rec.reference[k][j];
+    case Quantity::Measured:
+      return rec.measured[k][j];
+    case Quantity::Error:
+      return rec.reference[k][j] - rec.measured[k][j];
+    case Quantity::Command:
+      return rec.command[k][j];
+    case Quantity::Fuzzy:
+      return rec.fuzzy[k][j];
+    case Quantity::Network:
+      return rec.network[k][j];
   }
   return 0.0;
 }

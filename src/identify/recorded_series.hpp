@@ -20,9 +20,9 @@ namespace armbench::identify {
 enum class Quantity { Reference, Measured, Error, Command, Fuzzy, Network };
 
 struct Channel {
-  std::string name;        ///< as written: "J3_meas", "J3"
-  bool tool = false;       ///< X/Y/Z of the tool point (Cartesian cases), else a joint
-  std::size_t index = 0;   ///< joint 0..5 or axis 0..2
+  std::string name;       ///< as written: "J3_meas", "J3"
+  bool tool = false;      ///< X/Y/Z of the tool point (Cartesian cases), else a joint
+  std::size_t index = 0;  ///< joint 0..5 or axis 0..2
   Quantity quantity = Quantity::Error;
 };
 

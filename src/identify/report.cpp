@@ -80,7 +80,8 @@ std::string parameters_csv(const ReportInputs& in) {
   for (std::size_t i = 0; i < in.spec->parameters.size(); ++i) {
     const FitParameter& p = in.spec->parameters[i];
     const SensitivityRow* row = row_of(in, i);
-    std::string bounds = p.discrete() ? "choice,," : std::string(p.log_scale ? "log," : "linear,") + fmt(p.lower) + "," + fmt(p.upper);
+    std::string bounds =
+        p.discrete() ? "choice,," : std::string(p.log_scale ? "log," : "linear,") + fmt(p.lower) + "," + fmt(p.upper);
     s += p.name + "," + keys_text(p) + "," + bounds + "," + value_text(p, in.start_values[i]) + "," +
          value_text(p, in.best_values[i]) + "," + (at_bound(p, in.best_values[i]) ? "yes" : "no") + "," +
          (p.discrete() ? "see combinations.csv" : (row && row->determined ? "yes" : "no")) + "\n";
@@ -96,7 +97,8 @@ std::string history_csv(const ReportInputs& in) {
   std::size_t n = 0;
   for (const HistoryEntry& h : in.search.history) {
     best = std::min(best, h.objective);
-    s += std::to_string(++n) + "," + h.phase + "," + std::to_string(h.combination) + "," + fmt(h.objective) + "," + fmt(best);
+    s += std::to_string(++n) + "," + h.phase + "," + std::to_string(h.combination) + "," + fmt(h.objective) + "," +
+         fmt(best);
     const std::vector<double> v = in.space->values(h.combination, h.x);
     for (std::size_t i = 0; i < v.size(); ++i) s.append(",").append(value_text(in.spec->parameters[i], v[i]));
     s += "\n";
@@ -105,11 +107,13 @@ std::string history_csv(const ReportInputs& in) {
 }
 
 std::string sensitivity_csv(const ReportInputs& in) {
-  std::string s = "parameter,gradient_norm,objective_increase_alone,objective_increase_profile,determined,"
-                  "most_collinear_with,cosine\n";
+  std::string s =
+      "parameter,gradient_norm,objective_increase_alone,objective_increase_profile,determined,"
+      "most_collinear_with,cosine\n";
   for (const SensitivityRow& r : in.sensitivity)
-    s += in.spec->parameters[r.parameter].name + "," + fmt(r.gradient_norm) + "," + fmt(r.alone) + "," + fmt(r.profile) +
-         "," + (r.determined ? "yes" : "no") + "," + r.most_correlated + "," + fmt(r.correlation) + "\n";
+    s += in.spec->parameters[r.parameter].name + "," + fmt(r.gradient_norm) + "," + fmt(r.alone) + "," +
+         fmt(r.profile) + "," + (r.determined ? "yes" : "no") + "," + r.most_correlated + "," + fmt(r.correlation) +
+         "\n";
   return s;
 }
 
@@ -128,7 +132,13 @@ void write_series(const std::filesystem::path& dir, const ReportInputs& in) {
     if (target.kind != TargetKind::TimeSeries) continue;
     std::string s = "t";
     for (const auto& [c, w] : target.channels)
-      s.append(",").append(c.name).append("_recorded,").append(c.name).append("_before,").append(c.name).append("_after");
+      s.append(",")
+          .append(c.name)
+          .append("_recorded,")
+          .append(c.name)
+          .append("_before,")
+          .append(c.name)
+          .append("_after");
     s += "\n";
     const double rate = in.spec->experiments[target.experiment].config.control_rate_hz;
     for (std::size_t k = 0; k < target.recorded.t.size(); ++k) {
@@ -151,9 +161,10 @@ void write_report(const std::filesystem::path& dir, const ReportInputs& in) {
   const PlantValues fitted = in.evaluator->plant_values(in.best_values, 0);
   experiment::write_file_atomically(
       dir / "model.actuators.yaml",
-      model::actuator_yaml(fitted.actuators, {"Drive trains identified by `armbench identify " + in.spec->file.filename().string() + "`",
-                                              "from the starting model " + in.spec->actuators_file.filename().string() +
-                                                  "; report.md in this directory says what the data determined."}));
+      model::actuator_yaml(fitted.actuators,
+                           {"Drive trains identified by `armbench identify " + in.spec->file.filename().string() + "`",
+                            "from the starting model " + in.spec->actuators_file.filename().string() +
+                                "; report.md in this directory says what the data determined."}));
   std::string options;
   for (const FitParameter& p : in.spec->parameters)
     for (const std::string& k : p.keys)
@@ -162,7 +173,8 @@ void write_report(const std::filesystem::path& dir, const ReportInputs& in) {
   experiment::write_file_atomically(dir / experiment::kIdentifyParametersFileName, parameters_csv(in));
   std::string combos = "combination,choices,best_objective\n";
   for (std::size_t c = 0; c < in.space->combinations(); ++c)
-    combos += std::to_string(c) + ",\"" + in.space->combination_label(c) + "\"," + fmt(in.search.combination_best[c]) + "\n";
+    combos +=
+        std::to_string(c) + ",\"" + in.space->combination_label(c) + "\"," + fmt(in.search.combination_best[c]) + "\n";
   experiment::write_file_atomically(dir / "combinations.csv", combos);
   experiment::write_file_atomically(dir / experiment::kIdentifyHistoryFileName, history_csv(in));
   experiment::write_file_atomically(dir / experiment::kIdentifyFitFileName, fit_csv(in));

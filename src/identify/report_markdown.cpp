@@ -21,17 +21,23 @@ std::string parameters_table(const ReportInputs& in) {
       bounds.append("[").append(fmt(p.lower)).append(", ").append(fmt(p.upper)).append("]");
     }
     s += "| " + p.name + " | " + keys_text(p) + (p.proportional ? " (proportional)" : "") + " | " +
-         (p.discrete() ? "choice" : p.log_scale ? "log" : "linear") + " | " + bounds + " | " +
-         value_text(p, in.start_values[i]) + " | " + value_text(p, in.best_values[i]) + " | " +
+         (p.discrete()  ? "choice"
+          : p.log_scale ? "log"
+                        : "linear") +
+         " | " + bounds + " | " + value_text(p, in.start_values[i]) + " | " + value_text(p, in.best_values[i]) + " | " +
          (at_bound(p, in.best_values[i]) ? "**yes**" : "no") + " | " +
-         (p.discrete() ? "see the combinations" : row && row->determined ? "yes" : "**no**") + " |\n";
+         (p.discrete()             ? "see the combinations"
+          : row && row->determined ? "yes"
+                                   : "**no**") +
+         " |\n";
   }
   return s;
 }
 
 std::string sensitivity_table(const ReportInputs& in) {
   std::string s =
-      "| parameter | objective increase, others held | objective increase, others re-fitted | determined | most collinear with (cosine) |\n"
+      "| parameter | objective increase, others held | objective increase, others re-fitted | determined | most "
+      "collinear with (cosine) |\n"
       "|---|---|---|---|---|\n";
   for (const SensitivityRow& r : in.sensitivity)
     s += "| " + in.spec->parameters[r.parameter].name + " | " + fmt(r.alone) + " | " + fmt(r.profile) + " | " +
@@ -41,10 +47,12 @@ std::string sensitivity_table(const ReportInputs& in) {
 }
 
 std::string fit_table(const ReportInputs& in) {
-  std::string s = "| target | experiment | cycle | channel | kind | target | before | after |\n|---|---|---|---|---|---|---|---|\n";
+  std::string s =
+      "| target | experiment | cycle | channel | kind | target | before | after |\n|---|---|---|---|---|---|---|---|\n";
   for (const FitRow& r : fit_rows(in))
-    s += "| " + std::to_string(r.target + 1) + " | " + r.experiment + " | " + std::to_string(r.cycle) + " | " + r.channel +
-         " | " + r.kind + " | " + fmt(r.target_value) + " | " + fmt(r.before) + " | " + fmt(r.after) + " |\n";
+    s += "| " + std::to_string(r.target + 1) + " | " + r.experiment + " | " + std::to_string(r.cycle) + " | " +
+         r.channel + " | " + r.kind + " | " + fmt(r.target_value) + " | " + fmt(r.before) + " | " + fmt(r.after) +
+         " |\n";
   return s;
 }
 
@@ -54,7 +62,8 @@ std::string report_markdown(const ReportInputs& in) {
   const IdentifySpec& spec = *in.spec;
   const SearchResult& r = in.search;
   std::string s = "# Identification: " + spec.file.filename().string() + "\n\n";
-  s += "Starting model: `" + spec.actuators_file.filename().string() + "`; identified model: `model.actuators.yaml`.\n\n";
+  s += "Starting model: `" + spec.actuators_file.filename().string() +
+       "`; identified model: `model.actuators.yaml`.\n\n";
   if (!spec.overrides.empty()) {
     s += "Overrides (`--set`, on every experiment's case and the starting model):";
     for (const std::string& t : experiment::override_texts(spec.overrides)) s += " `" + t + "`";
@@ -64,7 +73,8 @@ std::string report_markdown(const ReportInputs& in) {
        fmt(in.after.objective) + "** after";
   if (!in.before.valid) s += " (the starting model was penalised: " + in.before.failure + ")";
   s += ". " + std::to_string(r.history.size()) + " evaluations (" + std::to_string(r.from_checkpoint) +
-       " answered by the cache: repeated points, or a resumed checkpoint); history in `history.csv`, figure `objective_history.png` (scripts/plot --identify).\n\n";
+       " answered by the cache: repeated points, or a resumed checkpoint); history in `history.csv`, figure "
+       "`objective_history.png` (scripts/plot --identify).\n\n";
   s += "Optimizer: " + std::to_string(spec.optimizer.design) + " design points per combination, then " +
        std::to_string(spec.optimizer.starts) + " local " + spec.optimizer.local + " runs of at most " +
        std::to_string(spec.optimizer.local_evaluations) + " evaluations; seed " + std::to_string(spec.optimizer.seed) +
@@ -82,7 +92,8 @@ std::string report_markdown(const ReportInputs& in) {
        fmt(100.0 * spec.identifiability.relative_change) +
        " %, with the other continuous parameters held, and re-fitted to compensate (Gauss-Newton, residual "
        "Jacobian by central differences). A parameter is determined by the data when the re-fitted increase is at "
-       "least " + fmt(spec.identifiability.min_increase) + "; the others are free: the data do not say what they are.\n\n" +
+       "least " +
+       fmt(spec.identifiability.min_increase) + "; the others are free: the data do not say what they are.\n\n" +
        sensitivity_table(in);
   return s;
 }

@@ -45,7 +45,8 @@ class Tracker {
     const double rate = elapsed > 0 ? static_cast<double>(computed) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(planned_ > done_ ? planned_ - done_ : 0) / rate : 0.0;
     char buf[200];
-    std::snprintf(buf, sizeof buf, "[identify] %zu/%zu evaluations (%zu from the cache), best %.6g, %.1f eval/s, ETA %.0f s",
+    std::snprintf(buf, sizeof buf,
+                  "[identify] %zu/%zu evaluations (%zu from the cache), best %.6g, %.1f eval/s, ETA %.0f s",
                   static_cast<std::size_t>(done_), planned_, static_cast<std::size_t>(cached_), best_, rate, eta);
     progress_(buf);
   }

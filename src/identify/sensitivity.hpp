@@ -22,7 +22,7 @@
 namespace armbench::identify {
 
 struct SensitivityRow {
-  std::size_t parameter = 0;  ///< index into spec.parameters
+  std::size_t parameter = 0;   ///< index into spec.parameters
   double gradient_norm = 0.0;  ///< |d r / d x_i|
   double alone = 0.0, profile = 0.0;
   bool determined = false;

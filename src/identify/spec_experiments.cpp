@@ -41,8 +41,8 @@ void read_initial_state(const YamlNode& e, const std::vector<Experiment>& earlie
   if (e.has("initial_state_from")) {
     x.chain_from = find_experiment(earlier, e.at("initial_state_from"));
     if (earlier[x.chain_from].run.name != x.run.name)
-      throw e.at("initial_state_from").error("that experiment runs another controller (" +
-                                             earlier[x.chain_from].run.name + ")");
+      throw e.at("initial_state_from")
+          .error("that experiment runs another controller (" + earlier[x.chain_from].run.name + ")");
   } else if (e.has("initial_state_file")) {
     x.initial_state_file = spec_path(e.at("initial_state_file"), dir);
   } else if (!x.config.initial_state_from.empty()) {
@@ -123,7 +123,8 @@ void read_metric_target(const YamlNode& t, const Experiment& x, Target& target) 
   if (c->tool && !x.reference.cartesian) throw ch.error("experiment '" + x.name + "' produces no tool channel");
   target.metric_channel = *c;
   const std::string metric = t.string("metric");
-  if (metric != "rms_error" && metric != "max_abs_error") throw t.at("metric").error("expected rms_error or max_abs_error");
+  if (metric != "rms_error" && metric != "max_abs_error")
+    throw t.at("metric").error("expected rms_error or max_abs_error");
   target.rms = metric == "rms_error";
   target.value = t.number("value");
   if (!(target.value > 0.0)) throw t.at("value").error("a published metric must be > 0 (the fit is on its log)");
@@ -156,7 +157,8 @@ std::vector<Target> read_targets_block(const YamlNode& list, const std::vector<E
       throw t.at("cycle").error("experiment '" + x.name + "' runs cycles 1.." + std::to_string(x.run.cycles));
     const std::string kind = t.string("kind");
     if (kind == "timeseries") {
-      if (t.has("channel") || t.has("metric") || t.has("value")) throw t.error("a timeseries target has channels: and file:");
+      if (t.has("channel") || t.has("metric") || t.has("value"))
+        throw t.error("a timeseries target has channels: and file:");
       read_series_target(t, x, dir, target);
     } else if (kind == "metric") {
       if (t.has("channels") || t.has("file")) throw t.error("a metric target has channel:, metric: and value:");

@@ -59,7 +59,9 @@ void read_continuous(const YamlNode& p, const KeyInfo& info, FitParameter& f) {
   f.upper = bounds[1];
   std::string text = "[";
   text.append(params::format_number(f.lower)).append(", ").append(params::format_number(f.upper)).append("]");
-  auto bounds_error = [&](const std::string& problem) { return ConfigError(b.file(), b.line(), b.path(), text, problem); };
+  auto bounds_error = [&](const std::string& problem) {
+    return ConfigError(b.file(), b.line(), b.path(), text, problem);
+  };
   if (!(f.lower < f.upper)) throw bounds_error("bounds reversed or empty: lower must be < upper");
   for (std::size_t i = 0; i < 2; ++i) {
     try {
@@ -180,7 +182,8 @@ IdentifySpec load_identify_spec(const std::filesystem::path& yaml, const experim
   spec.overrides = overrides;
   const YamlNode root = YamlNode::load_file(yaml.string());  // a regular file, size-capped (strict_yaml.hpp)
   spec.text = read_input_file(yaml.string(), kMaxYamlBytes);
-  for (const std::string& t : experiment::override_texts(overrides)) spec.text += "\n--set " + t;  // another --set, another checkpoint
+  for (const std::string& t : experiment::override_texts(overrides))
+    spec.text += "\n--set " + t;  // another --set, another checkpoint
   if (!root.is_map()) throw root.error("expected a mapping (model, parameters, experiments, targets, optimizer)");
   root.only_keys({"model", "parameters", "experiments", "targets", "optimizer", "identifiability"});
   const std::filesystem::path dir = yaml.parent_path();

@@ -51,10 +51,10 @@ struct ActuatorSpec {
   JointKind kind = JointKind::Revolute;
   // Amplifier (current limited).
   AmplifierMode amplifier_mode = AmplifierMode::Voltage;
-  double command_limit = 10.0;   ///< V, the PCI-8136 D/A range: commands are clamped to +-this
-  double amplifier_gain = 2.4;   ///< motor volts per command volt
-  double supply_voltage = 24.0;  ///< V, the amplifier's output rail
-  double current_limit = 4.0;    ///< A, amplifier current limit
+  double command_limit = 10.0;        ///< V, the PCI-8136 D/A range: commands are clamped to +-this
+  double amplifier_gain = 2.4;        ///< motor volts per command volt
+  double supply_voltage = 24.0;       ///< V, the amplifier's output rail
+  double current_limit = 4.0;         ///< A, amplifier current limit
   double current_bandwidth = 1000.0;  ///< Hz, current loop (current mode)
   double velocity_gain = 50.0;        ///< velocity loop gain G / kb, V/(rad/s) per V s/rad (velocity mode)
   double tach_bandwidth = 500.0;      ///< Hz, tachometer filter (velocity mode)

@@ -28,18 +28,16 @@ void add_amplifier_mode(params::Schema<AS>& s) {
        .physical = params::positive(),
        .source = "estimate: torque-mode servo amplifiers close the current loop at 0.5-2 kHz",
        .meaning = "current-loop bandwidth (current mode)"}));
-  s.add(per_joint_field<AS, &A::velocity_gain>(
-      {.key = "amplifier.velocity_gain",
-       .unit = "1",
-       .physical = params::positive(),
-       .source = "estimate: G = 50 kb, a stiff tachometer loop",
-       .meaning = "velocity-loop gain G / kb (velocity mode)"}));
-  s.add(per_joint_field<AS, &A::tach_bandwidth>(
-      {.key = "amplifier.tach_bandwidth",
-       .unit = "Hz",
-       .physical = params::positive(),
-       .source = "estimate: tachometer ripple filters of a few hundred Hz",
-       .meaning = "tachometer filter bandwidth (velocity mode)"}));
+  s.add(per_joint_field<AS, &A::velocity_gain>({.key = "amplifier.velocity_gain",
+                                                .unit = "1",
+                                                .physical = params::positive(),
+                                                .source = "estimate: G = 50 kb, a stiff tachometer loop",
+                                                .meaning = "velocity-loop gain G / kb (velocity mode)"}));
+  s.add(per_joint_field<AS, &A::tach_bandwidth>({.key = "amplifier.tach_bandwidth",
+                                                 .unit = "Hz",
+                                                 .physical = params::positive(),
+                                                 .source = "estimate: tachometer ripple filters of a few hundred Hz",
+                                                 .meaning = "tachometer filter bandwidth (velocity mode)"}));
   s.add(per_joint_field<AS, &A::ir_compensation>(
       {.key = "amplifier.ir_compensation",
        .unit = "1",

@@ -57,9 +57,9 @@ struct RobotModel {
   std::array<int, kNumJoints> actuated{};  ///< indices into joints of J1..J6, in order
 
   const JointSpec& actuated_joint(std::size_t i) const { return joints[actuated[i]]; }
-  double total_mass() const;                     ///< every link with an <inertial> (base_link, the fixed rail, has none)
-  double moving_mass() const;                    ///< every link but the root (carriage + arm)
-  int link_index(std::string_view name) const;   ///< -1 when absent
+  double total_mass() const;                    ///< every link with an <inertial> (base_link, the fixed rail, has none)
+  double moving_mass() const;                   ///< every link but the root (carriage + arm)
+  int link_index(std::string_view name) const;  ///< -1 when absent
   int joint_index(std::string_view name) const;  ///< -1 when absent
 };
 

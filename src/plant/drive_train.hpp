@@ -59,8 +59,8 @@ class DriveTrain {
   model::ActuatorSpec spec_;
   bool friction_ = true;
   double ratio_ = 1.0;
-  double decay_dt_ = 0.0;  ///< the dt decay_ was computed for (0: none yet)
-  double decay_ = 0.0;     ///< exp(-R dt / L)
+  double decay_dt_ = 0.0;       ///< the dt decay_ was computed for (0: none yet)
+  double decay_ = 0.0;          ///< exp(-R dt / L)
   double current_decay_ = 0.0;  ///< exp(-2 pi current_bandwidth dt)
   double tach_decay_ = 0.0;     ///< exp(-2 pi tach_bandwidth dt)
   MotorState state_;

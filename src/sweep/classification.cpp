@@ -51,9 +51,12 @@ bool all_finite(std::span<const double> x) {
 
 std::string_view behaviour_name(Behaviour b) {
   switch (b) {
-    case Behaviour::Tracks: return "tracks";
-    case Behaviour::Oscillates: return "oscillates";
-    case Behaviour::Unstable: return "unstable";
+    case Behaviour::Tracks:
+      return "tracks";
+    case Behaviour::Oscillates:
+      return "oscillates";
+    case Behaviour::Unstable:
+      return "unstable";
   }
   return "unknown";
 }
@@ -68,7 +71,8 @@ Classification classify_channel(std::span<const double> reference, std::span<con
   const auto [rmin, rmax] = std::minmax_element(reference.begin(), reference.end());
   const double scale = std::max(reference.empty() ? 0.0 : *rmax - *rmin, unit_floor);
   double max_error = 0.0;
-  for (std::size_t k = 0; k < reference.size(); ++k) max_error = std::max(max_error, std::abs(reference[k] - measured[k]));
+  for (std::size_t k = 0; k < reference.size(); ++k)
+    max_error = std::max(max_error, std::abs(reference[k] - measured[k]));
   c.error_to_scale = max_error / scale;
   const double t = std::max(duration_s, 1e-9);
   c.error_swing_hz = band_crossings(reference, measured, std::max(0.02 * scale, 0.01)) / (2.0 * t);

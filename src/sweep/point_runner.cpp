@@ -54,7 +54,8 @@ std::string rerun_command(const PreparedPoint& pp, const PreparedCase& pc, bool 
   std::string names;
   for (const auto& r : pc.runs) names += (names.empty() ? "" : ",") + r.name;
   argv.insert(argv.end(), {"--controllers", names, "--no-render"});
-  for (const experiment::Override& o : pc.cfg.overrides) argv.insert(argv.end(), {"--set", experiment::override_text(o)});
+  for (const experiment::Override& o : pc.cfg.overrides)
+    argv.insert(argv.end(), {"--set", experiment::override_text(o)});
   if (!long_runs)
     for (const auto& r : pc.runs) argv.insert(argv.end(), {"--set", "controllers." + r.name + ".long_run_cycles=0"});
   return experiment::join_command_line(argv);

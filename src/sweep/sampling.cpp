@@ -25,9 +25,15 @@ double one_draw(const SampledParameter& p, std::uint64_t seed, std::size_t sampl
   const auto n = static_cast<std::uint64_t>(attempt);
   double v = 0.0;
   switch (p.distribution) {
-    case Distribution::Uniform: v = p.a + (p.b - p.a) * uniform_open01(seed, s, w, 2 * n); break;
-    case Distribution::Normal: v = p.a + p.b * standard_normal(seed, s, w, n); break;
-    case Distribution::LogNormal: v = p.a * std::exp(p.b * standard_normal(seed, s, w, n)); break;
+    case Distribution::Uniform:
+      v = p.a + (p.b - p.a) * uniform_open01(seed, s, w, 2 * n);
+      break;
+    case Distribution::Normal:
+      v = p.a + p.b * standard_normal(seed, s, w, n);
+      break;
+    case Distribution::LogNormal:
+      v = p.a * std::exp(p.b * standard_normal(seed, s, w, n));
+      break;
   }
   return p.relative ? p.nominal * v : v;
 }

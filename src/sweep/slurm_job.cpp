@@ -78,8 +78,8 @@ SubmittedJobs submit_slurm_jobs(const SlurmOptions& o) {
   experiment::write_file_atomically(dir / "merge.sbatch", merge_script(o));
   SubmittedJobs j;
   j.array_job = job_id(run_command({o.sbatch, "--parsable", (dir / "array.sbatch").string()}));
-  j.merge_job = job_id(run_command(
-      {o.sbatch, "--parsable", "--dependency=afterany:" + j.array_job, (dir / "merge.sbatch").string()}));
+  j.merge_job = job_id(
+      run_command({o.sbatch, "--parsable", "--dependency=afterany:" + j.array_job, (dir / "merge.sbatch").string()}));
   return j;
 }
 

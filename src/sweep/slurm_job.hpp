@@ -25,7 +25,7 @@ struct SlurmOptions {
   int cpus_per_task = 1;
   std::string partition, time;
   std::vector<std::string> sbatch_args;  ///< extra #SBATCH lines, e.g. "--mem=4G"
-  std::string sbatch = "sbatch";          ///< the program that submits (tests: a path)
+  std::string sbatch = "sbatch";         ///< the program that submits (tests: a path)
 };
 
 std::string array_script(const SlurmOptions& o);

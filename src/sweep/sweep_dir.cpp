@@ -57,9 +57,9 @@ void write_sweep_manifest(const fs::path& dir, const SweepDirInfo& info, const f
   mi.input_files = {sweep_file};
   mi.argv = argv;
   nlohmann::json m = experiment::make_manifest(mi);
-  for (const char* run_only : {"case", "controllers", "seed", "resolved_configuration", "wall_time_s",
-                               "simulated_time_s", "real_time_factor"})
-    m.erase(run_only);  // a run's fields: each point's manifest and table say what ran
+  for (const char* run_only :
+       {"case", "controllers", "seed", "resolved_configuration", "wall_time_s", "simulated_time_s", "real_time_factor"})
+    m.erase(run_only);             // a run's fields: each point's manifest and table say what ran
   m["armbench_output"] = "sweep";  // what the --out policy recognises (output_policy.hpp)
   m["sweep"] = info.name;
   m["sweep_file"] = fs::absolute(sweep_file).lexically_normal().string();

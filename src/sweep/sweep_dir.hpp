@@ -26,8 +26,8 @@ struct SweepDirInfo {
 
 /// The sweep manifest of `dir`, or nullopt when `dir` holds none (or another kind of output).
 std::optional<SweepDirInfo> read_sweep_dir(const std::filesystem::path& dir);
-void write_sweep_manifest(const std::filesystem::path& dir, const SweepDirInfo& info, const std::filesystem::path& sweep_file,
-                          const std::vector<std::string>& argv);
+void write_sweep_manifest(const std::filesystem::path& dir, const SweepDirInfo& info,
+                          const std::filesystem::path& sweep_file, const std::vector<std::string>& argv);
 
 std::filesystem::path point_file(const std::filesystem::path& dir, std::size_t point, const char* extension);
 /// Whether point `point` is done in `dir` (its .json names this sweep and its .csv is there).

@@ -80,7 +80,8 @@ std::vector<experiment::ControllerRun> select_runs(const SweepSpec& spec, const 
   if (c.controllers.empty()) runs = cfg.controllers;
   for (const std::string& name : c.controllers) {
     const experiment::ControllerRun* r = cfg.find(name);
-    if (r == nullptr) throw ConfigError(spec.file.string(), c.line, "controllers", name, "not a controller of " + c.file.string());
+    if (r == nullptr)
+      throw ConfigError(spec.file.string(), c.line, "controllers", name, "not a controller of " + c.file.string());
     runs.push_back(*r);
   }
   for (experiment::ControllerRun& r : runs) {

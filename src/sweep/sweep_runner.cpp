@@ -50,9 +50,7 @@ class Progress {
   double last_ = -1.0;
 };
 
-SweepDirInfo dir_info(const PreparedSweep& s) {
-  return {s.spec.name, s.spec.sha256, s.points.size(), s.columns};
-}
+SweepDirInfo dir_info(const PreparedSweep& s) { return {s.spec.name, s.spec.sha256, s.points.size(), s.columns}; }
 
 // DIR new, empty, or a sweep of another file replaced with --force: a fresh sweep directory.
 void create_sweep_dir(const PreparedSweep& s, const fs::path& out, bool force, const std::vector<std::string>& argv) {

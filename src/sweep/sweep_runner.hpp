@@ -40,9 +40,9 @@ struct SweepOptions {
 };
 
 struct SweepSummary {
-  std::size_t points = 0;      ///< of the sweep
-  std::size_t selected = 0;    ///< of this shard
-  std::size_t skipped = 0;     ///< already done (resumed)
+  std::size_t points = 0;    ///< of the sweep
+  std::size_t selected = 0;  ///< of this shard
+  std::size_t skipped = 0;   ///< already done (resumed)
   std::size_t ran = 0, failed = 0;
   double wall_time_s = 0.0, simulated_time_s = 0.0;
   bool table_written = false;

@@ -85,7 +85,8 @@ SampledParameter read_sampled(const YamlNode& n) {
   p.name = n.string_or("name", p.keys.front());
   for (const std::string& k : p.keys) {
     const experiment::OverrideParameter d = experiment::override_parameter(k);
-    if (d.spec == nullptr || d.type == params::Type::Choice || d.type == params::Type::Boolean || !d.spec->allowed.empty())
+    if (d.spec == nullptr || d.type == params::Type::Choice || d.type == params::Type::Boolean ||
+        !d.spec->allowed.empty())
       throw n.error("'" + k + "' is not a numeric schema parameter: a distribution needs its bounds (use a grid axis)");
   }
   const std::string dist = n.string("distribution");

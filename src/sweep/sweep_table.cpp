@@ -21,7 +21,9 @@ std::string csv_field(std::string_view s) {
 std::string table_header(const std::vector<std::string>& axis_columns) {
   std::string s = "point";
   for (const std::string& c : axis_columns) s.append(",").append(csv_field(c));
-  return s.append(",").append(experiment::kMetricsHeader).append(",class,error_swing_Hz,command_swing_Hz,status,error\n");
+  return s.append(",")
+      .append(experiment::kMetricsHeader)
+      .append(",class,error_swing_Hz,command_swing_Hz,status,error\n");
 }
 
 std::string table_row(std::size_t point, const std::vector<std::string>& values, const std::string& metrics,

@@ -1,6 +1,6 @@
 #pragma once
-// One WebSocket client of a telemetry server (armbench serve, armbench-rt --telemetry), speaking the Foxglove WebSocket protocol v1 as a server
-// (foxglove_channels.hpp) over Boost.Beast.
+// One WebSocket client of a telemetry server (armbench serve, armbench-rt --telemetry), speaking the Foxglove WebSocket
+// protocol v1 as a server (foxglove_channels.hpp) over Boost.Beast.
 //
 // Inputs : the upgraded TCP socket and its HTTP upgrade request (the HTTP session checked the
 //          token and that the client offers the subprotocol), the hub it registers with.

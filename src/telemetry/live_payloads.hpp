@@ -33,11 +33,12 @@ template <class Row>
 std::string cycle_metrics_payload(std::string_view controller, int cycle, const std::vector<Row>& rows) {
   nlohmann::json list = nlohmann::json::array();
   for (const Row& r : rows)
-    list.push_back({{"channel", r.channel},
-                    {"unit", r.unit},
-                    {"rms_error", r.rms_error},
-                    {"max_abs_error", r.max_abs_error},
-                    {"control_max_abs_V", r.control_max_abs ? nlohmann::json(*r.control_max_abs) : nlohmann::json(nullptr)}});
+    list.push_back(
+        {{"channel", r.channel},
+         {"unit", r.unit},
+         {"rms_error", r.rms_error},
+         {"max_abs_error", r.max_abs_error},
+         {"control_max_abs_V", r.control_max_abs ? nlohmann::json(*r.control_max_abs) : nlohmann::json(nullptr)}});
   return nlohmann::json{{"controller", controller}, {"cycle", cycle}, {"rows", list}}.dump();
 }
 

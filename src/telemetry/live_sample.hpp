@@ -20,14 +20,14 @@ using Joints = std::array<double, kNumJoints>;
 using Point = std::array<double, 3>;
 
 struct LiveSample {
-  std::array<char, 16> controller{};  ///< NUL-terminated name (flc, sofc, sfrbfnc, pid, hfnc)
-  std::int32_t cycle = 1;             ///< 1-based learning cycle
-  std::uint32_t k = 0;                ///< sample index in the cycle
-  std::uint32_t samples = 1;          ///< samples in a cycle
-  double t = 0.0;                     ///< s since the start of the cycle
-  Joints reference{}, position{};     ///< theta_r(k), theta_y(k)
-  Joints fuzzy{}, network{}, total{}; ///< the parts of u(k) and u(k), V
-  bool has_tool = false;              ///< tool points below are set
+  std::array<char, 16> controller{};   ///< NUL-terminated name (flc, sofc, sfrbfnc, pid, hfnc)
+  std::int32_t cycle = 1;              ///< 1-based learning cycle
+  std::uint32_t k = 0;                 ///< sample index in the cycle
+  std::uint32_t samples = 1;           ///< samples in a cycle
+  double t = 0.0;                      ///< s since the start of the cycle
+  Joints reference{}, position{};      ///< theta_r(k), theta_y(k)
+  Joints fuzzy{}, network{}, total{};  ///< the parts of u(k) and u(k), V
+  bool has_tool = false;               ///< tool points below are set
   Point tool_reference{}, tool_measured{};
   // armbench-rt: the sample is pushed inside its cycle, before that cycle's time is known.
   std::int64_t prev_execution_ns = -1;  ///< the previous cycle's execution time, -1 when none

@@ -71,7 +71,8 @@ TEST(RbfnReadings, FuzzyResidualIsTheSaturatedScaledError) {
   // The unsaturated reading learns differently from the two errors.
   p.residual = RbfnResidual::FuzzyLinear;
   NetworkState la, lb;
-  RbfnCompensator c(kP, p, {1, 1, 1, 1}, {0, 0, 0, 0}, beta, 1.0, la), d(kP, p, {1, 1, 1, 1}, {0, 0, 0, 0}, beta, 1.0, lb);
+  RbfnCompensator c(kP, p, {1, 1, 1, 1}, {0, 0, 0, 0}, beta, 1.0, la),
+      d(kP, p, {1, 1, 1, 1}, {0, 0, 0, 0}, beta, 1.0, lb);
   c.evaluate(sa, u);
   ASSERT_TRUE(c.learn(sa));
   d.evaluate(sa, u);

@@ -9,10 +9,10 @@
 
 #include "../experiment/test_support.hpp"
 #include "dashboard/record_sample.hpp"
-#include "telemetry/live_payloads.hpp"
 #include "dashboard/run_request.hpp"
 #include "experiment/case_config.hpp"
 #include "experiment/reference.hpp"
+#include "telemetry/live_payloads.hpp"
 
 namespace armbench::dashboard {
 namespace {
@@ -113,12 +113,12 @@ TEST(RunRequest, AValidRequestWritesACaseFileThatArmbenchRunReadsBack) {
 // own value (it wins over the case-wide one), checked by the schema under the request's key.
 TEST(RunRequest, APerControllerParameterReachesOnlyThatController) {
   const fs::path runs = scratch("request_own") / "runs";
-  const RunPlan plan = plan_run({{"case", "case2"},
-                                 {"controllers", {"sofc", "sfrbfnc"}},
-                                 {"parameters",
-                                  {{"sofc.gamma", {0.5, 0.5, 0.5, 0.5, 0.5}},
-                                   {"controllers.sfrbfnc.sofc.gamma", {0.9, 0.8, 0.7, 0.6, 0.5}}}}},
-                                dirs(runs), 1);
+  const RunPlan plan = plan_run(
+      {{"case", "case2"},
+       {"controllers", {"sofc", "sfrbfnc"}},
+       {"parameters",
+        {{"sofc.gamma", {0.5, 0.5, 0.5, 0.5, 0.5}}, {"controllers.sfrbfnc.sofc.gamma", {0.9, 0.8, 0.7, 0.6, 0.5}}}}},
+      dirs(runs), 1);
   const experiment::CaseConfig cfg = experiment::load_case(plan.case_file, plan.options.overrides);
   EXPECT_EQ(cfg.find("sfrbfnc")->config.sofc.gamma, (std::vector<double>{0.9, 0.8, 0.7, 0.6, 0.5}));
   EXPECT_EQ(cfg.find("sofc")->config.sofc.gamma, (std::vector<double>{0.5, 0.5, 0.5, 0.5, 0.5}));
@@ -142,7 +142,9 @@ TEST(RunRequest, TheFormOffersEachControllerTheParametersItsKindUses) {
     for (const json& p : d["controller_parameters"][controller]) k.push_back(p["key"]);
     return k;
   };
-  auto has = [](const std::vector<std::string>& k, const char* key) { return std::find(k.begin(), k.end(), key) != k.end(); };
+  auto has = [](const std::vector<std::string>& k, const char* key) {
+    return std::find(k.begin(), k.end(), key) != k.end();
+  };
   EXPECT_TRUE(has(keys("sfrbfnc"), "rbfn.eta") && has(keys("sfrbfnc"), "sofc.gamma"));
   EXPECT_FALSE(has(keys("sofc"), "rbfn.eta"));
   EXPECT_TRUE(has(keys("sofc"), "sofc.varsigma") && has(keys("sofc"), "flc.beta_error"));

@@ -87,8 +87,7 @@ TEST(OutputPolicy, TheDirectoryOfAnInputIsRefusedEvenWithForce) {
   // With a relative spelling of the same place.
   const fs::path cwd = fs::current_path();
   fs::current_path(d);
-  expect_refused("./experiments/../experiments", OutputKind::run, true, "holds the input",
-                 {"experiments/case2.yaml"});
+  expect_refused("./experiments/../experiments", OutputKind::run, true, "holds the input", {"experiments/case2.yaml"});
   fs::current_path(cwd);
   EXPECT_TRUE(fs::exists(d / "experiments/case2.yaml"));
 }
@@ -126,8 +125,7 @@ TEST(OutputPolicy, IdentifyAndReadingsOutputsCarryTheirKind) {
     EXPECT_EQ(recognise_output(out), kind);
     expect_refused(out, kind, false, "pass --force");
     EXPECT_NO_THROW(check_output_target(out, kind, true, {}));
-    expect_refused(out, kind == OutputKind::identify ? OutputKind::readings : OutputKind::identify, true,
-                   "not a");
+    expect_refused(out, kind == OutputKind::identify ? OutputKind::readings : OutputKind::identify, true, "not a");
   }
 }
 

@@ -96,9 +96,9 @@ TEST(Overrides, BadValuesAreRefusedWithTheFilesOwnProblem) {
   EXPECT_EQ(e.file(), "--set");
   EXPECT_EQ(e.field(), "controllers.sofc.gamma");
   EXPECT_EQ(e.value(), "-1");
-  EXPECT_EQ(e.problem(), file_problem("sofc: {cycles: 5, long_run_cycles: 10}",
-                                      "sofc: {cycles: 5, long_run_cycles: 10, parameters: {sofc: {gamma: -1}}}",
-                                      "gamma"));
+  EXPECT_EQ(e.problem(),
+            file_problem("sofc: {cycles: 5, long_run_cycles: 10}",
+                         "sofc: {cycles: 5, long_run_cycles: 10, parameters: {sofc: {gamma: -1}}}", "gamma"));
   EXPECT_NE(e.problem().find("must be"), std::string::npos) << "names the bound: " << e.what();
 
   const ConfigError noise = refused({"plant.encoder_noise_counts=1e300"});

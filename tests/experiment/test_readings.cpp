@@ -101,11 +101,13 @@ TEST(ReadingsCli, SetEditsTheBaseCaseAndIsNamedInTheReport) {
   ASSERT_EQ(run_armbench(args + "'" + (dir / "set").string() + "' --set controllers.sfrbfnc.sofc.gamma=0.05", dir), 0);
   EXPECT_NE(read_text(dir / "plain/readings.csv"), read_text(dir / "set/readings.csv"))
       << "a smaller learning rate changes what the candidates learn";
-  EXPECT_NE(read_text(dir / "set/readings.md").find("with `--set controllers.sfrbfnc.sofc.gamma=0.05` on the base case"),
-            std::string::npos);
+  EXPECT_NE(
+      read_text(dir / "set/readings.md").find("with `--set controllers.sfrbfnc.sofc.gamma=0.05` on the base case"),
+      std::string::npos);
   EXPECT_EQ(read_text(dir / "plain/readings.md").find("--set"), std::string::npos);
   std::string err;
-  EXPECT_EQ(run_armbench(args + "'" + (dir / "bad").string() + "' --set controllers.sfrbfnc.sofc.gamma=-1", dir, &err), 2);
+  EXPECT_EQ(run_armbench(args + "'" + (dir / "bad").string() + "' --set controllers.sfrbfnc.sofc.gamma=-1", dir, &err),
+            2);
   EXPECT_NE(err.find("--set: field 'controllers.sfrbfnc.sofc.gamma' = '-1'"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }

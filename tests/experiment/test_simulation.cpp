@@ -127,15 +127,16 @@ TEST(RunnerCli, ExistingResultsSurviveAFailedRun) {
   std::string t = case_text("case2");
   replace_once(t, "move_s: 2.5", "move_s: -2.5");
   write_text(dir / "bad.yaml", t);
-  const CliResult r = run_cli(
-      "run '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "' --force --quiet", dir);
+  const CliResult r =
+      run_cli("run '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "' --force --quiet", dir);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(read_text(dir / "out/metrics.csv"), "previous");
 }
 
 // The --out policy through the program (output_policy.hpp): a quick PID run of Case 1.
 std::string quick_run(const std::filesystem::path& case_file, const std::filesystem::path& out) {
-  return "run '" + case_file.string() + "' --out '" + out.string() + "' --controllers pid --cycles 1 --quiet --no-render";
+  return "run '" + case_file.string() + "' --out '" + out.string() +
+         "' --controllers pid --cycles 1 --quiet --no-render";
 }
 
 TEST(RunnerCli, OutPolicyRefusesAUsersDirectoryAndTouchesNothing) {
@@ -174,8 +175,11 @@ TEST(RunnerCli, OutPolicyReplacesAPreviousRunOnlyWithForce) {
   EXPECT_NE(again.stderr_text.find("pass --force"), std::string::npos) << again.stderr_text;
   EXPECT_EQ(run_cli(quick_run(dir / "case1.yaml", dir / "out") + " --force", dir).exit_code, 0);
   EXPECT_EQ(read_text(dir / "out/metrics.csv"), first);
-  const CliResult repro = run_cli("reproduce --out '" + (dir / "out").string() + "' --force --no-render --quiet "
-                                  "--experiments '" + (source_dir() / "experiments").string() + "'", dir);
+  const CliResult repro = run_cli("reproduce --out '" + (dir / "out").string() +
+                                      "' --force --no-render --quiet "
+                                      "--experiments '" +
+                                      (source_dir() / "experiments").string() + "'",
+                                  dir);
   EXPECT_EQ(repro.exit_code, 2) << "a run output is not a reproduction: " << repro.stderr_text;
   EXPECT_EQ(read_text(dir / "out/metrics.csv"), first);
 }

@@ -60,8 +60,9 @@ TEST(HilIdentify, AModelFittedToARealTimeRunRecoversTheCardsPlant) {
 
   // The start pose, from a simulator run of the same case (the card's robot rests there).
   const std::string case1 = ARMBENCH_SOURCE_DIR "/experiments/case1.yaml";
-  ASSERT_EQ(run_command("", std::string("'") + ARMBENCH_EXE + "' run '" + case1 + "' --controllers pid --cycles 1 --out '" +
-                                (root / "sim").string() + "' --quiet --no-render",
+  ASSERT_EQ(run_command("",
+                        std::string("'") + ARMBENCH_EXE + "' run '" + case1 + "' --controllers pid --cycles 1 --out '" +
+                            (root / "sim").string() + "' --quiet --no-render",
                         o),
             0)
       << slurp(o);
@@ -73,35 +74,44 @@ TEST(HilIdentify, AModelFittedToARealTimeRunRecoversTheCardsPlant) {
     std::ofstream cfg(root / "rt.yaml");
     for (std::string line; std::getline(in, line);) {
       if (line.rfind("max_consecutive_overruns:", 0) == 0) line = "max_consecutive_overruns: 100";
-      if (line.rfind("actuators: ../../models/", 0) == 0) line = "actuators: " ARMBENCH_SOURCE_DIR "/models/" + line.substr(24);
+      if (line.rfind("actuators: ../../models/", 0) == 0)
+        line = "actuators: " ARMBENCH_SOURCE_DIR "/models/" + line.substr(24);
       cfg << line << "\n";
     }
   }
   const std::string env = "ARMBENCH_VPCI8136_CONFIG='" + (root / "card.yaml").string() + "'";
-  ASSERT_EQ(run_command(env, std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (root / "rt.yaml").string() + "' '" +
-                                 case1 + "' --controller pid --fresh --quiet --out '" + (root / "hil").string() + "'",
+  ASSERT_EQ(run_command(env,
+                        std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (root / "rt.yaml").string() + "' '" +
+                            case1 + "' --controller pid --fresh --quiet --out '" + (root / "hil").string() + "'",
                         o),
             0)
       << slurp(o);
 
   std::ofstream(root / "spec.yaml")
       << "parameters:\n"
-         "  - {name: J2 inertia, keys: [plant.actuators.J2.motor.rotor_inertia], bounds: [1.0e-5, 3.0e-5], scale: log}\n"
-         "  - {name: J3 inertia, keys: [plant.actuators.J3.motor.rotor_inertia], bounds: [1.0e-5, 3.0e-5], scale: log}\n"
+         "  - {name: J2 inertia, keys: [plant.actuators.J2.motor.rotor_inertia], bounds: [1.0e-5, 3.0e-5], scale: "
+         "log}\n"
+         "  - {name: J3 inertia, keys: [plant.actuators.J3.motor.rotor_inertia], bounds: [1.0e-5, 3.0e-5], scale: "
+         "log}\n"
          "  - {name: J3 resistance, keys: [plant.actuators.J3.motor.resistance], bounds: [2.0, 4.5], scale: log}\n"
          "experiments:\n"
-         "  - {name: c1, case: " + case1 + ", controller: pid, cycles: 1}\n"
-         "targets:\n"
-         "  - {kind: timeseries, experiment: c1, file: hil/timeseries_pid_c1.csv, channels: {J2_err: 2.3e5, J3_err: 6.4e5}}\n"
-         "optimizer: {seed: 1, design: 8, starts: 1, local_evaluations: 50}\n"
-         "identifiability: {relative_change: 0.05, min_increase: 1.0}\n";
-  ASSERT_EQ(run_command("", std::string("'") + ARMBENCH_EXE + "' identify '" + (root / "spec.yaml").string() +
-                                "' --quiet --out '" + (root / "identified").string() + "'",
+         "  - {name: c1, case: " +
+             case1 +
+             ", controller: pid, cycles: 1}\n"
+             "targets:\n"
+             "  - {kind: timeseries, experiment: c1, file: hil/timeseries_pid_c1.csv, channels: {J2_err: 2.3e5, "
+             "J3_err: 6.4e5}}\n"
+             "optimizer: {seed: 1, design: 8, starts: 1, local_evaluations: 50}\n"
+             "identifiability: {relative_change: 0.05, min_increase: 1.0}\n";
+  ASSERT_EQ(run_command("",
+                        std::string("'") + ARMBENCH_EXE + "' identify '" + (root / "spec.yaml").string() +
+                            "' --quiet --out '" + (root / "identified").string() + "'",
                         o),
             0)
       << slurp(o);
 
-  const std::map<std::string, double> expected = {{"J2 inertia", 1.6e-5}, {"J3 inertia", 1.4e-5}, {"J3 resistance", 3.3}};
+  const std::map<std::string, double> expected = {
+      {"J2 inertia", 1.6e-5}, {"J3 inertia", 1.4e-5}, {"J3 resistance", 3.3}};
   std::stringstream rows(slurp(root / "identified/parameters.csv"));
   std::string line;
   std::getline(rows, line);

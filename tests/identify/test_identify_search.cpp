@@ -20,13 +20,13 @@ using namespace armbench::identify::testing;
 identify::IdentifySpec small_spec(const std::filesystem::path& dir, const std::string& parameters,
                                   const std::string& optimizer = "{design: 4, starts: 1, local_evaluations: 6}") {
   write_text(dir / "case1.yaml", case_text("case1"));
-  write_text(dir / "spec.yaml",
-             "parameters:\n" + parameters +
-                 "experiments:\n"
-                 "  - {name: c1, case: case1.yaml, controller: pid, cycles: 1}\n"
-                 "targets:\n"
-                 "  - {kind: metric, experiment: c1, channel: J3, metric: rms_error, value: 0.05}\n"
-                 "optimizer: " + optimizer + "\n");
+  write_text(dir / "spec.yaml", "parameters:\n" + parameters +
+                                    "experiments:\n"
+                                    "  - {name: c1, case: case1.yaml, controller: pid, cycles: 1}\n"
+                                    "targets:\n"
+                                    "  - {kind: metric, experiment: c1, channel: J3, metric: rms_error, value: 0.05}\n"
+                                    "optimizer: " +
+                                    optimizer + "\n");
   return identify::load_identify_spec(dir / "spec.yaml");
 }
 
@@ -47,11 +47,12 @@ identify::SearchResult run_search(const identify::IdentifySpec& spec, int thread
 
 TEST(IdentifyEvaluator, RejectedOrFailingCandidatesArePenalisedNotNaN) {
   const auto dir = scratch("eval_penalty");
-  const auto spec = small_spec(dir,
-                               "  - {keys: [plant.actuators.J3.friction.motor.coulomb], bounds: [0.001, 0.02]}\n"
-                               "  - {keys: [plant.physics_dt], bounds: [0.0001, 0.01]}\n"
-                               "  - {keys: [plant.actuators.J3.transmission.stiffness], bounds: [100, 1.0e9], scale: log}\n"
-                               "  - {keys: [plant.actuators.J3.transmission.damping], bounds: [0, 1.0e9]}\n");
+  const auto spec =
+      small_spec(dir,
+                 "  - {keys: [plant.actuators.J3.friction.motor.coulomb], bounds: [0.001, 0.02]}\n"
+                 "  - {keys: [plant.physics_dt], bounds: [0.0001, 0.01]}\n"
+                 "  - {keys: [plant.actuators.J3.transmission.stiffness], bounds: [100, 1.0e9], scale: log}\n"
+                 "  - {keys: [plant.actuators.J3.transmission.damping], bounds: [0, 1.0e9]}\n");
   const identify::Evaluator ev(spec);
   const auto nominal = ev.evaluate({0.011, 5e-4, 5000.0, 20.0});
   EXPECT_TRUE(nominal.valid) << nominal.failure;
@@ -64,8 +65,8 @@ TEST(IdentifyEvaluator, RejectedOrFailingCandidatesArePenalisedNotNaN) {
   // Extreme candidates (a 10 ms physics step, an absurdly stiff or damped transmission): whatever
   // the simulation does with them, the objective is a finite number no larger than the penalty.
   // (None of these made the plant produce a NaN; a NaN or a throw would be penalised the same way.)
-  for (const std::vector<double>& v : {std::vector<double>{0.011, 0.01, 5000.0, 20.0}, {0.011, 5e-4, 1e9, 20.0},
-                                       {0.011, 5e-4, 5000.0, 1e9}}) {
+  for (const std::vector<double>& v :
+       {std::vector<double>{0.011, 0.01, 5000.0, 20.0}, {0.011, 5e-4, 1e9, 20.0}, {0.011, 5e-4, 5000.0, 1e9}}) {
     const auto e = ev.evaluate(v);
     EXPECT_TRUE(std::isfinite(e.objective)) << e.failure;
     EXPECT_LE(e.objective, identify::kPenalty);

@@ -72,8 +72,7 @@ TEST(IdentifySpec, BadSpecsNameFileLineAndField) {
   f.expect_error("[1.0e-5, 3.0e-5]", "[3.0e-5, 1.0e-5]", "parameters[0].bounds", 3, "reversed");
   f.expect_error("[1.0e-5, 3.0e-5]", "[-1.0e-5, 3.0e-5]", "parameters[0].bounds[0]", 3, "physical bounds");
   f.expect_error("[1.0e-5, 3.0e-5]", "[2.5e-5, 3.0e-5]", "parameters[0].bounds", 3, "outside the bounds");
-  f.expect_error("choices: [voltage, velocity]", "choices: [voltage, torque]", "parameters[1].choices[1]", 6,
-                 "torque");
+  f.expect_error("choices: [voltage, velocity]", "choices: [voltage, torque]", "parameters[1].choices[1]", 6, "torque");
   f.expect_error("channels: {J3_meas: 1.0}", "channels: {X_err: 1.0}", "targets[0].channels.X_err", 10,
                  "produces no tool channel");
   f.expect_error("channels: {J3_meas: 1.0}", "channels: {J4_meas: 1.0}", "targets[0].channels.J4_meas", 10,

@@ -41,12 +41,12 @@ struct Truth {
 TEST(IdentifyTruth, RecoversThePerturbedModelFromARecordedRun) {
   const auto dir = scratch("truth");
   model::ActuatorSet truth = nominal_actuators();
-  truth[1].rotor_inertia = 1.6e-5;                 // J2, nominal 2.1e-5
-  truth[2].rotor_inertia = 1.4e-5;                 // J3, nominal 2.1e-5
-  truth[2].resistance = 3.3;                       // J3, nominal 2.9
-  truth[3].motor_friction.coulomb = 0.0095;        // J4 friction level, nominal 0.011
+  truth[1].rotor_inertia = 1.6e-5;           // J2, nominal 2.1e-5
+  truth[2].rotor_inertia = 1.4e-5;           // J3, nominal 2.1e-5
+  truth[2].resistance = 3.3;                 // J3, nominal 2.9
+  truth[3].motor_friction.coulomb = 0.0095;  // J4 friction level, nominal 0.011
   truth[3].motor_friction.breakaway = 0.0095 * 1.3;
-  truth[0].screw_lead = 0.0105;                    // slide lead, nominal 10 mm
+  truth[0].screw_lead = 0.0105;                              // slide lead, nominal 10 mm
   truth[4].amplifier_mode = model::AmplifierMode::Velocity;  // J5, nominal voltage
   write_text(dir / "truth.actuators.yaml", model::actuator_yaml(truth, {"the perturbed truth"}));
   write_text(dir / "truth_case1.yaml", case_text("case1", dir / "truth.actuators.yaml"));
@@ -78,11 +78,14 @@ targets:
 optimizer: {seed: 1, design: 12, starts: 1, local: bobyqa, local_evaluations: 70}
 identifiability: {relative_change: 0.05, min_increase: 1.0}
 )");
-  ASSERT_EQ(run_cli("identify '" + (dir / "spec.yaml").string() + "' --out '" + (dir / "identified").string() + "'", dir), 0)
+  ASSERT_EQ(
+      run_cli("identify '" + (dir / "spec.yaml").string() + "' --out '" + (dir / "identified").string() + "'", dir), 0)
       << read_text(dir / "stderr.txt");
 
-  const std::map<std::string, double> expected = {{"J2 inertia", 1.6e-5}, {"J3 inertia", 1.4e-5},
-                                                  {"J3 resistance", 3.3},  {"J4 friction", 0.0095},
+  const std::map<std::string, double> expected = {{"J2 inertia", 1.6e-5},
+                                                  {"J3 inertia", 1.4e-5},
+                                                  {"J3 resistance", 3.3},
+                                                  {"J4 friction", 0.0095},
                                                   {"slide lead", 0.0105}};
   const auto rows = read_csv(dir / "identified/parameters.csv");
   ASSERT_EQ(rows[0][6], "result");

@@ -8,9 +8,9 @@
 // Exit  : 0 when kdl_parser builds the tree and every material name has a single colour; 1
 //         otherwise. The ctest also fails on any rosconsole WARN / ERROR line (kdl_parser's own
 //         warnings), so a warning is a failure even though kdl_parser returns success.
+#include <tinyxml2.h>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
-#include <tinyxml2.h>
 
 #include <cstdio>
 #include <map>

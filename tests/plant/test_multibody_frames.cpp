@@ -3,9 +3,9 @@
 
 #include <random>
 
+#include "kinematics/dh_kinematics.hpp"
 #include "plant/multibody_world.hpp"
 #include "plant_test_util.hpp"
-#include "kinematics/dh_kinematics.hpp"
 
 namespace {
 using namespace armbench;

@@ -120,9 +120,10 @@ TEST(RenderErrors, MalformedCsvNamesLineAndColumn) {
 TEST(RunTimeseries, ReadsColumnsByNameAndMissingJointsAsZero) {
   const fs::path dir = scratch("good_csv");
   // Columns in a different order than usual, J3..J6 absent, tool columns present.
-  write_file(dir / "timeseries_sfrbfnc_c2.csv",
-             "t_s,J2_meas_deg,J2_ref_deg,J1_ref_mm,J1_meas_mm,X_ref_mm,X_meas_mm,Y_ref_mm,Y_meas_mm,Z_ref_mm,Z_meas_mm\n"
-             "0,5,6,1,2,300,301,-400,-401,350,351\n0.005,7,8,3,4,302,303,-402,-403,352,353\n");
+  write_file(
+      dir / "timeseries_sfrbfnc_c2.csv",
+      "t_s,J2_meas_deg,J2_ref_deg,J1_ref_mm,J1_meas_mm,X_ref_mm,X_meas_mm,Y_ref_mm,Y_meas_mm,Z_ref_mm,Z_meas_mm\n"
+      "0,5,6,1,2,300,301,-400,-401,350,351\n0.005,7,8,3,4,302,303,-402,-403,352,353\n");
   write_file(dir / "timeseries_sfrbfnc_c10.csv", "t_s,J1_ref_mm,J1_meas_mm\n0,0,0\n");
   EXPECT_EQ(recorded_cycles(dir, "sfrbfnc"), (std::vector<int>{2, 10}));
   EXPECT_EQ(timeseries_path(dir, "sfrbfnc", std::nullopt).filename(), "timeseries_sfrbfnc_c10.csv");

@@ -129,7 +129,8 @@ std::string refusal(const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   if (at == std::string::npos) return "fixture: '" + from + "' not in tiny.yaml";
   text.replace(at, from.size(), to);
-  for (auto rel = text.find("../../../experiments/"); rel != std::string::npos; rel = text.find("../../../experiments/"))
+  for (auto rel = text.find("../../../experiments/"); rel != std::string::npos;
+       rel = text.find("../../../experiments/"))
     text.replace(rel, 21, (source_dir() / "experiments").string() + "/");  // the copy lives in the build tree
   const fs::path file = fs::current_path() / ("bad_" + std::to_string(std::hash<std::string>{}(to)) + ".yaml");
   std::ofstream(file) << text;

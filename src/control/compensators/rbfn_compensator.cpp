@@ -25,7 +25,7 @@ RbfnCompensator::RbfnCompensator(std::size_t joints, const RbfnParams& params, s
       unit_(joints, 1.0),
       residual_(joints, 1.0),
       residual_limit_(params.residual == RbfnResidual::Fuzzy ? universe_limit
-                                                              : std::numeric_limits<double>::infinity()),
+                                                             : std::numeric_limits<double>::infinity()),
       x_(2 * joints, 0.0),
       r_(joints, 0.0),
       net_(2 * joints, joints, params, learned) {

@@ -53,11 +53,11 @@ class FuzzyLaw {
     s.ec = ec_factor_ * ec;
     s.E_linear = g_.beta_error * e;
     s.EC_linear = g_.beta_error_change * s.ec;
-    s.E = std::clamp(s.E_linear, -universe_, universe_);    // Fig. 5: beta^1 e on [-L, L]
-    s.EC = std::clamp(s.EC_linear, -universe_, universe_);  // beta^2 ec' on [-L, L]
-    s.firing = fire_rules(s.E, s.EC, universe_);                                       // product AND
-    const double du = g_.beta_output * defuzzify(table, s.firing);                     // eq. 16: du = beta^3 y
-    s.u = std::clamp(u_prev + du, vmin_, vmax_);  // eq. 16: u(k) = u(k-1) + du(k), a bounded state
+    s.E = std::clamp(s.E_linear, -universe_, universe_);            // Fig. 5: beta^1 e on [-L, L]
+    s.EC = std::clamp(s.EC_linear, -universe_, universe_);          // beta^2 ec' on [-L, L]
+    s.firing = fire_rules(s.E, s.EC, universe_);                    // product AND
+    const double du = g_.beta_output * defuzzify(table, s.firing);  // eq. 16: du = beta^3 y
+    s.u = std::clamp(u_prev + du, vmin_, vmax_);                    // eq. 16: u(k) = u(k-1) + du(k), a bounded state
     return s;
   }
 

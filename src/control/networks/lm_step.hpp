@@ -137,8 +137,8 @@ LmOutcome lm_online_step(Net& net, std::span<const double> e, double& mu, const 
   for (std::size_t attempt = 0; attempt < s.max_tries; ++attempt) {
     ++out.tries;
     // (G G^T + mu I) y = e; the candidate is theta + G^T y (push-through form of eq. 5).
-    bool ok = solve_damped(A, mu, rhs, diagonal, y) && net.propose(s.forward_gain, y) &&
-              net.evaluate_candidate(u_candidate);
+    bool ok =
+        solve_damped(A, mu, rhs, diagonal, y) && net.propose(s.forward_gain, y) && net.evaluate_candidate(u_candidate);
     double cost = 0.0;
     if (ok) {
       for (Eigen::Index j = 0; j < n; ++j) {

@@ -89,9 +89,8 @@ void RbfNetwork::gram(double gain, SmallMatrix& A) const noexcept {
   // The sums over every neuron for the n (n + 1) / 2 entries, in registers (rbf_kernels.hpp).
   double lower[kMaxNetworkOutputs * kMaxNetworkOutputs];
   double hh = 0.0;
-  rbf_kernels::with_outputs(n_, [&](auto N) {
-    rbf_kernels::gram_sums<N>(s_, w, sigma, h_.data(), d2_.data(), hh, lower);
-  });
+  rbf_kernels::with_outputs(n_,
+                            [&](auto N) { rbf_kernels::gram_sums<N>(s_, w, sigma, h_.data(), d2_.data(), hh, lower); });
   for (Eigen::Index j = 0; j < n; ++j) {
     double* row = lower + j * n;
     row[j] += hh;
@@ -160,8 +159,8 @@ bool RbfNetwork::propose_weights(const double* sy) noexcept {
   // w'_ij is formed, in forward()'s order (evaluate_candidate() then only applies the output layer).
   bool finite = false;
   rbf_kernels::with_outputs(n_, [&](auto N) {
-    finite = rbf_kernels::candidate_weights<N>(s_, learned_.theta.data(), h_.data(), sy, candidate_.data(),
-                                               O_c_.data());
+    finite =
+        rbf_kernels::candidate_weights<N>(s_, learned_.theta.data(), h_.data(), sy, candidate_.data(), O_c_.data());
   });
   // A non-finite weight makes its O_j non-finite (0 <= h_i <= 1: inf h = inf, inf 0 = NaN, and
   // inf or NaN stays so in the sum), so the weights are scanned only when some O_j is not finite.

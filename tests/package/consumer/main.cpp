@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   using namespace armbench;
   try {
     const std::string models = argv[1];
-    plant::RobotPlant robot = plant::RobotPlant::from_files(models + "/rvm1_slide.urdf",
-                                                            models + "/rvm1_slide.actuators.yaml", {});
+    plant::RobotPlant robot =
+        plant::RobotPlant::from_files(models + "/rvm1_slide.urdf", models + "/rvm1_slide.actuators.yaml", {});
     std::vector<double> q0 = {0, 0, 30, -60, 0, 0}, ref = q0, meas(6), u(6);
     ref[2] += 5.0;
     robot.reset(q0);
