@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "common/split.hpp"
 #include "common/strict_yaml.hpp"
 #include "control/controller_schema.hpp"
 #include "experiment/cli_support.hpp"
@@ -41,13 +42,8 @@ ConfigError override_error(const Override& o, const std::string& problem) {
 
 std::vector<std::string> split_dots(std::string_view s) {
   std::vector<std::string> out;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t dot = s.find('.', begin);
-    out.emplace_back(s.substr(begin, dot == std::string_view::npos ? std::string_view::npos : dot - begin));
-    if (dot == std::string_view::npos) return out;
-    begin = dot + 1;
-  }
+  for (std::string_view part : split_at(s, '.')) out.emplace_back(part);
+  return out;
 }
 
 // "gamma[2]" -> "gamma", 2. A malformed index is the override's error.

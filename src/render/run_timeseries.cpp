@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 
+#include "common/split.hpp"
 #include "experiment/results_format.hpp"
 #include "render/render_error.hpp"
 
@@ -13,18 +14,6 @@ namespace armbench::render {
 namespace {
 
 namespace fmt = armbench::experiment;  // the results format: file and column names
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
 
 // Where each column this reader draws sits in the header.
 struct ColumnIndex {
@@ -40,7 +29,7 @@ struct ColumnIndex {
 ColumnIndex index_columns(const std::filesystem::path& csv, const std::string& line) {
   ColumnIndex c;
   std::map<std::string, std::size_t, std::less<>> column;
-  for (std::string_view cell : split(line)) c.header.emplace_back(cell);
+  for (std::string_view cell : split_at(line, ',')) c.header.emplace_back(cell);
   for (std::size_t i = 0; i < c.header.size(); ++i) column.emplace(c.header[i], i);
   auto find = [&](const std::string& name) -> std::optional<std::size_t> {
     const auto it = column.find(name);
@@ -145,7 +134,7 @@ RunTimeseries read_run_timeseries(const std::filesystem::path& csv) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const auto cells = split(line);
+    const auto cells = split_at(line, ',');
     if (cells.size() != columns.header.size())
       throw RenderError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                         " cells, the header has " + std::to_string(columns.header.size()));
