@@ -44,11 +44,26 @@ struct Runs {
   std::string log;
 };
 
+// The scratch directory of this process, once runs() has made it.
+fs::path g_scratch_root;
+
+// Removes this process's pid-named scratch directory after its tests, when they all passed (a
+// failure keeps it to look at); without this, one directory per test process piles up.
+class RemoveScratchWhenPassed : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!g_scratch_root.empty() && ::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(g_scratch_root);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveScratch =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratchWhenPassed);  // gtest owns it
+
 const Runs& runs() {
   static Runs r = [] {
     Runs out;
     // One directory per test process: ctest -j runs the tests of this file in parallel.
     out.root = scratch("hil_case2_" + std::to_string(getpid()));
+    g_scratch_root = out.root;
     const std::string quiet = " --quiet --no-render --jobs 1";
     const fs::path o = out.root / "output.txt";
     int code = run_command("",
