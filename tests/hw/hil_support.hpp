@@ -65,6 +65,20 @@ inline std::string slurp(const fs::path& file) {
   return s.str();
 }
 
+/// How many real-time runs a comparison with the simulator makes at most before it gives up: a run
+/// in which this shared VM stalled the loop past a period (an overrun; 10-20 ms stalls under
+/// SCHED_FIFO are seen now and then) is a different experiment from the simulated one, so it is set
+/// aside (kept, renamed) and made again, and the comparison is judged on the first run without one.
+inline constexpr int kRealTimeAttempts = 3;
+
+/// The value of "overruns: N" in a run.txt of armbench-rt; -1 when the line is missing.
+inline int run_overruns(const fs::path& run_txt) {
+  std::stringstream in(slurp(run_txt));
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("overruns: ", 0) == 0) return std::stoi(line.substr(10));
+  return -1;
+}
+
 /// A fresh scratch directory for one test.
 inline fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(ARMBENCH_TEST_SCRATCH) / name;

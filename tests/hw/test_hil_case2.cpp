@@ -18,6 +18,9 @@
 // floor of 0.02 mm / 0.02 deg (8 counts on J1, 4 on J6, the coarsest axis). Measured on this
 // machine (loaded by parallel builds): within 1 % on every channel (PID; J1 max 1.5675 vs 1.5600
 // mm, RMS 0.7135 vs 0.7139 mm). A different controller (FLC, simulator) is far outside it.
+// A run in which the VM stalled the loop past a period is not that experiment (one 11.8 ms stall in
+// a CI run made J1's max error 2.74 mm against the simulator's 1.57): it is made again
+// (kRealTimeAttempts, hil_support.hpp).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -100,10 +103,19 @@ const Runs& runs() {
     }
     const std::string rt = std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (out.root / "rt_hil.yaml").string() +
                            "' '" ARMBENCH_SOURCE_DIR "/experiments/case2.yaml' --controller " + kController;
-    // The same learned-state lookup as the simulator: case1/ next to the output directory.
-    code = run_command(env, rt + " --out '" + (out.root / "case2_hil").string() + "'", o);
-    out.log += "case2 hil: exit " + std::to_string(code) + "\n" + slurp(o);
-    if (code != 0) return out;
+    // The same learned-state lookup as the simulator: case1/ next to the output directory. A run
+    // that overran a period is made again (kRealTimeAttempts, hil_support.hpp); when every run
+    // overran, out.hil stays empty and the tests fail with this log.
+    for (int attempt = 1;; ++attempt) {
+      code = run_command(env, rt + " --out '" + (out.root / "case2_hil").string() + "'", o);
+      out.log += "case2 hil, run " + std::to_string(attempt) + ": exit " + std::to_string(code) + "\n" + slurp(o);
+      if (code != 0) return out;
+      const int overruns = run_overruns(out.root / "case2_hil" / "run.txt");
+      out.log += "overruns: " + std::to_string(overruns) + "\n";
+      if (overruns == 0) break;
+      if (overruns < 0 || attempt == kRealTimeAttempts) return out;
+      fs::rename(out.root / "case2_hil", out.root / ("case2_hil_overran_" + std::to_string(attempt)));
+    }
     out.hil = experiment::read_metrics_csv(out.root / "case2_hil" / "metrics.csv");
     return out;
   }();

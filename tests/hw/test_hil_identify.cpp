@@ -15,8 +15,8 @@
 // The fit assumes the 200 Hz experiment the case describes. A run in which the machine stalled the
 // loop past a period (an overrun in run.txt: seen once in a CI run, a single 18.5 ms stall under
 // SCHED_FIFO, after which J2's inertia came out -11.6 %) is a different experiment, so such a run is
-// set aside and made again, at most kAttempts times in all; the fit is judged on the first run
-// without an overrun, and the test fails when no attempt gives one.
+// set aside and made again, at most kRealTimeAttempts times in all (hil_support.hpp); the fit is judged on the first
+// run without an overrun, and the test fails when no attempt gives one.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -31,16 +31,6 @@
 
 namespace armbench::hw::testing {
 namespace {
-
-constexpr int kAttempts = 3;
-
-// The value of "overruns: N" in a run.txt of armbench-rt; -1 when the line is missing.
-int overruns(const fs::path& run_txt) {
-  std::stringstream in(slurp(run_txt));
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("overruns: ", 0) == 0) return std::stoi(line.substr(10));
-  return -1;
-}
 
 std::vector<std::string> csv_line(const std::string& line) {
   std::vector<std::string> cells;
@@ -104,11 +94,12 @@ TEST(HilIdentify, AModelFittedToARealTimeRunRecoversTheCardsPlant) {
                           o),
               0)
         << slurp(o);
-    const int n = overruns(root / "hil/run.txt");
+    const int n = run_overruns(root / "hil/run.txt");
     ASSERT_GE(n, 0) << "no overruns line in run.txt:\n" << slurp(root / "hil/run.txt");
     std::printf("[ hil run ] attempt %d: %d overruns\n", attempt, n);
     if (n == 0) break;
-    ASSERT_LT(attempt, kAttempts) << "every real-time run overran a period; the last:\n" << slurp(root / "hil/run.txt");
+    ASSERT_LT(attempt, kRealTimeAttempts) << "every real-time run overran a period; the last:\n"
+                                          << slurp(root / "hil/run.txt");
     fs::rename(root / "hil", root / ("hil_overran_" + std::to_string(attempt)));  // kept to look at
   }
 
