@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 
 #include "common/schema_yaml.hpp"
 #include "control/controller_factory.hpp"
@@ -20,7 +21,9 @@ fs::path existing_file(const YamlNode& parent, std::string_view key, const fs::p
   fs::path p = n.string();
   if (p.is_relative()) p = base / p;
   p = p.lexically_normal();
-  if (!fs::is_regular_file(p)) throw n.error("file not found: " + p.string());
+  std::error_code ec;  // a path the system refuses (a name over NAME_MAX, no permission) is a ConfigError too
+  if (!fs::is_regular_file(p, ec))
+    throw n.error("file not found: " + p.string() + (ec ? " (" + ec.message() + ")" : ""));
   return p;
 }
 

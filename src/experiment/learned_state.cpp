@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "common/config_error.hpp"
 #include "common/input_file.hpp"
@@ -18,8 +19,10 @@ void save_learned_state_file(const control::Controller& c, const std::filesystem
 
 void load_learned_state_file(control::Controller& c, const std::filesystem::path& file, const std::string& case_file,
                              int line, const std::string& field) {
-  if (!std::filesystem::exists(file))
-    throw ConfigError(case_file, line, field, file.string(), "learned-state file not found");
+  std::error_code ec;  // a path the system refuses (a name over NAME_MAX, no permission) is a ConfigError too
+  if (!std::filesystem::exists(file, ec))
+    throw ConfigError(case_file, line, field, file.string(),
+                      "learned-state file not found" + (ec ? " (" + ec.message() + ")" : std::string()));
   // A regular file of at most kMaxLearnedStateBytes (a device or FIFO is refused, never read).
   std::istringstream in(read_input_file(file.string(), kMaxLearnedStateBytes));
   try {
@@ -51,9 +54,11 @@ std::filesystem::path initial_state_file(const CaseConfig& cfg, const std::files
                                          const std::string& controller) {
   std::filesystem::path file = learned_state_file(dir, controller);
   // Only a missing file is reported here; one that is not a regular file is refused by the loader.
-  if (!std::filesystem::exists(file))
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
     throw ConfigError(cfg.file.string(), cfg.initial_state_line, "initial_state_from", file.string(),
-                      "no learned state for this controller (run the case it comes from first)");
+                      ec ? "the learned-state file cannot be checked (" + ec.message() + ")"
+                         : "no learned state for this controller (run the case it comes from first)");
   return file;
 }
 

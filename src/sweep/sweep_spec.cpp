@@ -2,6 +2,7 @@
 #include "sweep/sweep_spec.hpp"
 
 #include <cmath>
+#include <system_error>
 
 #include "common/strict_yaml.hpp"
 #include "experiment/manifest.hpp"
@@ -153,7 +154,9 @@ SweepCase read_case_entry(const YamlNode& n, const fs::path& dir) {
   c.line = n.line();
   c.file = (dir / n.string("case")).lexically_normal();
   if (fs::path(n.string("case")).is_absolute()) c.file = fs::path(n.string("case")).lexically_normal();
-  if (!fs::is_regular_file(c.file)) throw n.at("case").error("file not found: " + c.file.string());
+  std::error_code ec;  // a path the system refuses (a name over NAME_MAX, no permission) is a ConfigError too
+  if (!fs::is_regular_file(c.file, ec))
+    throw n.at("case").error("file not found: " + c.file.string() + (ec ? " (" + ec.message() + ")" : ""));
   if (n.has("controllers")) {
     const YamlNode list = n.at("controllers");
     if (!list.is_sequence() || list.size() == 0) throw list.error("expected a non-empty list of controller names");
