@@ -79,6 +79,33 @@ inline int run_overruns(const fs::path& run_txt) {
   return -1;
 }
 
+/// Runs `command` (armbench-rt with `--out out` in it, its output to `output`) until a run has no
+/// overrun, at most kRealTimeAttempts times; a run that overran is renamed out_overran_<n>. `log`
+/// holds each run's exit, output and overrun count; `ok` is false when a run failed, wrote no
+/// overruns line, or every run overran.
+struct RealTimeRun {
+  bool ok = false;
+  std::string log;
+};
+inline RealTimeRun run_until_no_overrun(const std::string& env, const std::string& command, const fs::path& out,
+                                        const fs::path& output) {
+  RealTimeRun r;
+  for (int attempt = 1; attempt <= kRealTimeAttempts; ++attempt) {
+    const int code = run_command(env, command, output);
+    r.log += "real-time run " + std::to_string(attempt) + ": exit " + std::to_string(code) + "\n" + slurp(output);
+    if (code != 0) return r;
+    const int overruns = run_overruns(out / "run.txt");
+    r.log += "overruns: " + std::to_string(overruns) + "\n";
+    if (overruns < 0) return r;
+    if (overruns == 0) {
+      r.ok = true;
+      return r;
+    }
+    if (attempt < kRealTimeAttempts) fs::rename(out, out.string() + "_overran_" + std::to_string(attempt));
+  }
+  return r;
+}
+
 /// A fresh scratch directory for one test.
 inline fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(ARMBENCH_TEST_SCRATCH) / name;

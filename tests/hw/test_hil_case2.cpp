@@ -106,16 +106,10 @@ const Runs& runs() {
     // The same learned-state lookup as the simulator: case1/ next to the output directory. A run
     // that overran a period is made again (kRealTimeAttempts, hil_support.hpp); when every run
     // overran, out.hil stays empty and the tests fail with this log.
-    for (int attempt = 1;; ++attempt) {
-      code = run_command(env, rt + " --out '" + (out.root / "case2_hil").string() + "'", o);
-      out.log += "case2 hil, run " + std::to_string(attempt) + ": exit " + std::to_string(code) + "\n" + slurp(o);
-      if (code != 0) return out;
-      const int overruns = run_overruns(out.root / "case2_hil" / "run.txt");
-      out.log += "overruns: " + std::to_string(overruns) + "\n";
-      if (overruns == 0) break;
-      if (overruns < 0 || attempt == kRealTimeAttempts) return out;
-      fs::rename(out.root / "case2_hil", out.root / ("case2_hil_overran_" + std::to_string(attempt)));
-    }
+    const fs::path hil = out.root / "case2_hil";
+    const RealTimeRun run = run_until_no_overrun(env, rt + " --out '" + hil.string() + "'", hil, o);
+    out.log += "case2 hil:\n" + run.log;
+    if (!run.ok) return out;
     out.hil = experiment::read_metrics_csv(out.root / "case2_hil" / "metrics.csv");
     return out;
   }();

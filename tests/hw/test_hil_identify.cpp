@@ -87,21 +87,13 @@ TEST(HilIdentify, AModelFittedToARealTimeRunRecoversTheCardsPlant) {
     }
   }
   const std::string env = "ARMBENCH_VPCI8136_CONFIG='" + (root / "card.yaml").string() + "'";
-  for (int attempt = 1;; ++attempt) {
-    ASSERT_EQ(run_command(env,
-                          std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (root / "rt.yaml").string() + "' '" +
-                              case1 + "' --controller pid --fresh --quiet --out '" + (root / "hil").string() + "'",
-                          o),
-              0)
-        << slurp(o);
-    const int n = run_overruns(root / "hil/run.txt");
-    ASSERT_GE(n, 0) << "no overruns line in run.txt:\n" << slurp(root / "hil/run.txt");
-    std::printf("[ hil run ] attempt %d: %d overruns\n", attempt, n);
-    if (n == 0) break;
-    ASSERT_LT(attempt, kRealTimeAttempts) << "every real-time run overran a period; the last:\n"
-                                          << slurp(root / "hil/run.txt");
-    fs::rename(root / "hil", root / ("hil_overran_" + std::to_string(attempt)));  // kept to look at
-  }
+  const RealTimeRun run =
+      run_until_no_overrun(env,
+                           std::string("'") + ARMBENCH_RT_EXE + "' --config '" + (root / "rt.yaml").string() + "' '" +
+                               case1 + "' --controller pid --fresh --quiet --out '" + (root / "hil").string() + "'",
+                           root / "hil", o);
+  std::printf("%s", run.log.c_str());
+  ASSERT_TRUE(run.ok) << "no real-time run without an overrun, or a run failed";
 
   std::ofstream(root / "spec.yaml")
       << "parameters:\n"
